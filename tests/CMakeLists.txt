@@ -18,9 +18,9 @@ foreach(_src IN LISTS _hamilton_tests)
   catch_discover_tests(${_name} DISCOVERY_MODE PRE_TEST)
 endforeach()
 
-# Every public header compiles as the only include of a translation unit.
+# Every header, public and detail/, compiles as the only include of a translation unit.
 file(GLOB _hamilton_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
-     ${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp)
+     ${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp ${PROJECT_SOURCE_DIR}/include/hamilton/detail/*.hpp)
 set(_selfcontained_sources)
 foreach(_h IN LISTS _hamilton_headers)
   string(MAKE_C_IDENTIFIER ${_h} _id)

@@ -17,7 +17,7 @@
 
 #include <cmath>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "quat.hpp"
 #include "vec3.hpp"
 

@@ -47,7 +47,7 @@
 #include <system_error>
 #include <type_traits>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "quat.hpp"
 
 // 1 when the standard library has floating-point std::to_chars/std::from_chars (libstdc++ 11+,

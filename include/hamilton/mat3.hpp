@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "vec3.hpp"
 
 namespace hamilton {

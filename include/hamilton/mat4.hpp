@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "mat3.hpp"
 #include "vec3.hpp"
 

@@ -17,7 +17,7 @@
 #include <optional>
 #include <type_traits>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "vec3.hpp"
 
 namespace hamilton {

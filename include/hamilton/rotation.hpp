@@ -10,7 +10,7 @@
 #include <limits>
 #include <optional>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
 
 namespace hamilton {
 

@@ -25,7 +25,7 @@ endif()
 add_test(NAME accuracy_quick COMMAND accuracy)
 set_tests_properties(accuracy_quick PROPERTIES LABELS accuracy TIMEOUT 120)
 
-# -ffast-math: hamilton refuses it (detail/config.hpp) because it deletes the NaN/infinity checks
+# -ffast-math: hamilton refuses it (config.hpp) because it deletes the NaN/infinity checks
 # and lets the compiler reassociate the small-angle and cancellation-free formulas. These tests run
 # the compiler directly: without HAMILTON_ALLOW_FAST_MATH the TU must fail with hamilton's message,
 # with it the TU must compile. (docs/accuracy.md lists what breaks when a user opts in.)

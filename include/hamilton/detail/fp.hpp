@@ -1,16 +1,11 @@
 // SPDX-License-Identifier: MIT
-// Internal: the assertion hook and the floating-point helpers every header shares.
+// Internal: the floating-point helpers every header shares.
 #pragma once
 
 #include <limits>
 #include <type_traits>
 
-// Preconditions are checked by HAMILTON_ASSERT, which defaults to assert() and may be redefined
-// (before the first hamilton include) to a project's own handler or to nothing.
-#ifndef HAMILTON_ASSERT
-#include <cassert>
-#define HAMILTON_ASSERT(condition) assert(condition)
-#endif
+#include "../config.hpp"
 
 namespace hamilton::detail {
 
@@ -80,9 +75,3 @@ constexpr bool squares_in_range(T n) noexcept {
 }
 
 }  // namespace hamilton::detail
-
-// Fast-math lets the compiler assume no NaN or infinity exists, which deletes the checks that give
-// degenerate input its documented answer. Refuse it unless the user says they accept that.
-#if defined(__FAST_MATH__) && !defined(HAMILTON_ALLOW_FAST_MATH)
-#error "hamilton: -ffast-math removes the NaN/infinity handling and small-angle branches this library documents; define HAMILTON_ALLOW_FAST_MATH to build anyway (see README, 'Fast math')."
-#endif

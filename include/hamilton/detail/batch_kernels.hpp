@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: MIT
+// Internal to batch.hpp: the loops behind rotate, transform and rotate_about over arrays.
+//
+// Why the loops look the way they do: the one-rotation forms convert q to its 3×3 matrix once
+// (9 multiplies and 6 adds per point instead of the quaternion form's 15 and 15) and stream the
+// points in a loop whose count is visibly a multiple of 16 (n & ~15), followed by a scalar tail. A
+// trip count that is a known multiple of every vector width is what g++'s -O2 vectorizer (the "very
+// cheap" cost model: no runtime alias checks, no scalar epilogue) accepts, and __restrict on the
+// kernels removes the alias checks it refuses to emit. (Fixed-count inner blocks of 16 also
+// vectorize at -O2, but at -O3 g++ unrolls them and rebuilds the matrix vectors in every block.)
+// In-place calls (out == in) go to a kernel with one pointer per array, where a read and a write of
+// the same element are visibly the same object. The compilers vectorize these plain loops at -O2
+// (SSE2) and at -O3 -march=native. One exception, measured by bench/: g++ with AVX-512 gets the same
+// arithmetic written in GNU vector types (g++ 12 otherwise re-loads every input once per use), and
+// streaming stores for outputs larger than the caches; everything else takes the plain loops.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "../config.hpp"
+#include "../quat.hpp"
+#include "../vec3.hpp"
+#include "batch_avx512.hpp"
+#include "batch_point_map.hpp"
+
+// __restrict is honoured on a function's own parameters; g++ forgets it once the function is inlined
+// into a caller whose pointers are not restrict, so the kernels are kept out of line (one call per
+// batch).
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_RESTRICT __restrict
+#define HAMILTON_DETAIL_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define HAMILTON_DETAIL_RESTRICT __restrict
+#define HAMILTON_DETAIL_NOINLINE __declspec(noinline)
+#else
+#define HAMILTON_DETAIL_RESTRICT
+#define HAMILTON_DETAIL_NOINLINE
+#endif
+// The many-pairs kernels compute rotate()'s rounded, never fused products (see detail::rounded in
+// vec3.hpp) without its per-value asm, which would keep g++ from vectorizing them: g++ compiles
+// them with -ffp-contract=off (clang's default contraction stays within one statement).
+#if defined(__GNUC__) && !defined(__clang__)
+#define HAMILTON_DETAIL_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
+#else
+#define HAMILTON_DETAIL_NO_CONTRACT
+#endif
+
+namespace hamilton {
+
+namespace detail {
+
+// Array of structs, out-of-place: in and out do not overlap.
+template <class F, class T>
+HAMILTON_DETAIL_NOINLINE void map_aos(const F f, const vec3<T>* HAMILTON_DETAIL_RESTRICT in, vec3<T>* HAMILTON_DETAIL_RESTRICT out,
+             std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_GNU_VECTORS
+    if constexpr (gnu_vectors_for<T>) {
+        if (n * sizeof(vec3<T>) >= stream_bytes) {
+            for (; i < n && !aligned64(out + i); ++i) f(in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
+            i = map_aos_vectors<true>(f, in, out, i, n);
+            _mm_sfence();  // order the streaming stores before anything the caller does next
+        } else {
+            i = map_aos_vectors<false>(f, in, out, 0, n);
+        }
+    } else
+#endif
+    {
+        for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i) f(in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
+    }
+    for (; i < n; ++i) f(in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
+}
+
+// Array of structs, in place.
+template <class F, class T>
+HAMILTON_DETAIL_NOINLINE void map_aos_inplace(const F f, vec3<T>* p, std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_GNU_VECTORS
+    if constexpr (gnu_vectors_for<T>) {
+        i = map_aos_vectors<false>(f, p, p, 0, n);
+    } else
+#endif
+    {
+        for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i) f(p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
+    }
+    for (; i < n; ++i) f(p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
+}
+
+// Structure of arrays, out-of-place: no output array overlaps an input array or another output.
+template <class F, class T>
+HAMILTON_DETAIL_NOINLINE void map_soa(const F f, const T* HAMILTON_DETAIL_RESTRICT ix, const T* HAMILTON_DETAIL_RESTRICT iy,
+             const T* HAMILTON_DETAIL_RESTRICT iz, T* HAMILTON_DETAIL_RESTRICT ox, T* HAMILTON_DETAIL_RESTRICT oy,
+             T* HAMILTON_DETAIL_RESTRICT oz, std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_GNU_VECTORS
+    if constexpr (gnu_vectors_for<T>) {
+        const auto misalignment = [](const T* p) { return reinterpret_cast<std::uintptr_t>(p) % 64; };
+        if (3 * n * sizeof(T) >= stream_bytes && misalignment(ox) == misalignment(oy) &&
+            misalignment(ox) == misalignment(oz)) {
+            for (; i < n && !aligned64(ox + i); ++i) f(ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+            i = map_soa_vectors<true>(f, ix, iy, iz, ox, oy, oz, i, n);
+            _mm_sfence();
+        } else {
+            i = map_soa_vectors<false>(f, ix, iy, iz, ox, oy, oz, 0, n);
+        }
+    } else
+#endif
+    {
+        for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i) f(ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+    }
+    for (; i < n; ++i) f(ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+}
+
+// Structure of arrays, in place: x, y, z are three distinct arrays.
+template <class F, class T>
+HAMILTON_DETAIL_NOINLINE void map_soa_inplace(const F f, T* HAMILTON_DETAIL_RESTRICT x, T* HAMILTON_DETAIL_RESTRICT y, T* HAMILTON_DETAIL_RESTRICT z,
+                     std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_GNU_VECTORS
+    if constexpr (gnu_vectors_for<T>) {
+        i = map_soa_vectors<false>(f, x, y, z, x, y, z, 0, n);
+    } else
+#endif
+    {
+        for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i) f(x[i], y[i], z[i], x[i], y[i], z[i]);
+    }
+    for (; i < n; ++i) f(x[i], y[i], z[i], x[i], y[i], z[i]);
+}
+
+// Any other aliasing of the structure-of-arrays form (say out_x == in_y): plain loop, each element
+// read completely before it is written. Correct whenever output i aliases only input i.
+template <class F, class T>
+void map_soa_general(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
+                     std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+        T rx, ry, rz;
+        f(ix[i], iy[i], iz[i], rx, ry, rz);
+        ox[i] = rx;
+        oy[i] = ry;
+        oz[i] = rz;
+    }
+}
+
+template <class F, class T>
+void dispatch_aos(const F f, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
+    static_assert(sizeof(vec3<T>) == 3 * sizeof(T), "vec3<T> must be three packed T");
+    if (in == out) return map_aos_inplace(f, out, n);
+    HAMILTON_ASSERT(!ranges_overlap(in, n, out, n));
+    map_aos(f, in, out, n);
+}
+
+template <class F, class T>
+void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
+                  std::size_t n) noexcept {
+    if (ox == ix && oy == iy && oz == iz) {
+        HAMILTON_ASSERT(!ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
+                        !ranges_overlap(oy, n, oz, n));
+        return map_soa_inplace(f, ox, oy, oz, n);
+    }
+    const T* const ins[3] = {ix, iy, iz};
+    const T* const outs[3] = {ox, oy, oz};
+    bool disjoint = true;
+    for (const T* o : outs)
+        for (const T* a : ins) disjoint = disjoint && !ranges_overlap(o, n, a, n);
+    if (disjoint && !ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
+        !ranges_overlap(oy, n, oz, n))
+        return map_soa(f, ix, iy, iz, ox, oy, oz, n);
+    map_soa_general(f, ix, iy, iz, ox, oy, oz, n);
+}
+
+// Many pairs: out[i] = rotate(q[i], in[i]), the quaternion fast form written out component by
+// component in the same association as rotate() so that the results are the same.
+template <class T>
+HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy, T vz, T& ox, T& oy, T& oz) noexcept {
+    // t = 2 (u × v); v' = v + w t + u × t, as rotation.hpp's rotate(), with its rounded (never
+    // fused) products, one per statement, so the results agree also where the target has FMA.
+    const T ax = q.y * vz, bx = q.z * vy, ay = q.z * vx, by = q.x * vz, az = q.x * vy, bz = q.y * vx;
+    const T tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
+    const T wx = q.w * tx, wy = q.w * ty, wz = q.w * tz;
+    const T cx = q.y * tz, dx = q.z * ty, cy = q.z * tx, dy = q.x * tz, cz = q.x * ty, dz = q.y * tx;
+    ox = vx + wx + (cx - dx);
+    oy = vy + wy + (cy - dy);
+    oz = vz + wz + (cz - dz);
+}
+
+template <class T>
+HAMILTON_DETAIL_NO_CONTRACT
+HAMILTON_DETAIL_NOINLINE void rotate_pairs(const quat<T>* HAMILTON_DETAIL_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_RESTRICT in,
+                  vec3<T>* HAMILTON_DETAIL_RESTRICT out, std::size_t n) noexcept {
+    std::size_t i = 0;
+    for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
+        rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
+    for (; i < n; ++i) rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
+}
+
+template <class T>
+HAMILTON_DETAIL_NO_CONTRACT
+HAMILTON_DETAIL_NOINLINE void rotate_pairs_inplace(const quat<T>* HAMILTON_DETAIL_RESTRICT q, vec3<T>* HAMILTON_DETAIL_RESTRICT p,
+                          std::size_t n) noexcept {
+    std::size_t i = 0;
+    for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
+        rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
+    for (; i < n; ++i) rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
+}
+
+}  // namespace detail
+
+}  // namespace hamilton
