@@ -6,6 +6,7 @@
 #include "support/support.hpp"
 
 #include <hamilton/interpolation.hpp>
+#include <hamilton/random.hpp>
 
 #include <glm/gtx/quaternion.hpp>
 

@@ -293,7 +293,7 @@ TEST_CASE("the strtod path takes long digit strings and refuses absurd ones", "[
     CHECK(d.ec == parse_errc::too_many_digits);
     CHECK(d.offset == 4);
     // float and double go through std::from_chars where the library has it, which has no limit.
-    if (HAMILTON_IO_CHARCONV) CHECK(from_string<double>("0." + ones + "1").value == quatd{0, 0, 0, 1.0 / 9.0});
+    if (HAMILTON_DETAIL_IO_CHARCONV) CHECK(from_string<double>("0." + ones + "1").value == quatd{0, 0, 0, 1.0 / 9.0});
 }
 
 TEST_CASE("bad input gives an error code and the offset of the problem", "[io]") {
@@ -449,7 +449,7 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
         REQUIRE(detail::read_real_strto(buf, w.ptr, back) == parse_errc::ok);
         REQUIRE(back == v);
         REQUIRE(std::signbit(back) == std::signbit(v));
-#if HAMILTON_IO_CHARCONV
+#if HAMILTON_DETAIL_IO_CHARCONV
         // Where both exist, the fallback writes as few significant digits as std::to_chars.
         char ref[detail::max_number_chars<T> + 1];
         const std::to_chars_result r = std::to_chars(ref, ref + sizeof ref, v);
@@ -517,7 +517,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
             REQUIRE(a == direct);
             subnormal += std::fpclassify(a) == FP_SUBNORMAL;
         }
-#if HAMILTON_IO_CHARCONV
+#if HAMILTON_DETAIL_IO_CHARCONV
         if constexpr (!std::is_same_v<T, long double>) {
             T b{};
             const std::from_chars_result theirs = std::from_chars(text, text + k, b);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Interpolation and motion of rotations: slerp, nlerp, squad, integrating an angular velocity, and a
-// uniformly random rotation (angle_between and same_rotation are in rotation.hpp). Conventions as in
+// Interpolation and motion of rotations: slerp, nlerp, squad, and integrating an angular velocity
+// (angle_between and same_rotation are in rotation.hpp; random_rotation in random.hpp). Conventions as in
 // quat.hpp: radians, p -> q p q^-1, a * b applies b first, q and -q are the same rotation.
 //
 // Names: slerp() and nlerp() take the shortest arc (they negate b when dot(a, b) < 0), because that is
@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 
 #include "functions.hpp"
 #include "quat.hpp"
@@ -147,27 +146,6 @@ template <class T>
 quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& local_angular_velocity,
                                          T dt) noexcept {
     return normalize(unit_q * from_axis_angle(local_angular_velocity, length(local_angular_velocity) * dt));
-}
-
-namespace detail {
-// A uniform number in [0, 1) from a uniform random bit generator.
-template <class T, class Generator>
-T canonical(Generator& g) noexcept {
-    const T u = std::generate_canonical<T, std::numeric_limits<T>::digits>(g);
-    // Some standard libraries can return 1 (LWG 2524); keep the interval half-open.
-    return u < T(1) ? u : T(1) - std::numeric_limits<T>::epsilon() / T(2);
-}
-}  // namespace detail
-
-/// A rotation drawn uniformly (Haar measure) from all rotations, using three numbers from the
-/// caller's uniform random bit generator (Shoemake's subgroup method). Unit length, any sign of w.
-/// Deterministic for a given generator state; no global state. Call as random_rotation<float>(gen).
-template <class T, class Generator>
-quat<T> random_rotation(Generator& gen) noexcept {
-    const T u1 = detail::canonical<T>(gen), u2 = detail::canonical<T>(gen), u3 = detail::canonical<T>(gen);
-    const T r1 = std::sqrt(T(1) - u1), r2 = std::sqrt(u1);
-    const T a1 = T(2) * detail::pi<T> * u2, a2 = T(2) * detail::pi<T> * u3;
-    return {r1 * std::sin(a1), r1 * std::cos(a1), r2 * std::sin(a2), r2 * std::cos(a2)};
 }
 
 }  // namespace hamilton

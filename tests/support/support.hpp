@@ -5,6 +5,8 @@
 #pragma once
 
 #include <hamilton/hamilton.hpp>
+#include <hamilton/iostream.hpp>  // Catch2 prints quaternions with operator<<
+#include <hamilton/random.hpp>
 #include <hamilton/glm.hpp>
 
 #include <glm/gtc/quaternion.hpp>

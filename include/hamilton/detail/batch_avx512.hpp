@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Internal to batch.hpp: the g++ AVX-512 path (GNU vector types and streaming stores), the only
-// hamilton header that includes <immintrin.h>, and only when that path is compiled.
+// hamilton code that is specific to an instruction set (no <immintrin.h>: see stream_store).
 #pragma once
 
 #include <cstddef>
@@ -22,7 +22,6 @@
 #define HAMILTON_DETAIL_GNU_VECTORS 1
 #define HAMILTON_DETAIL_VECTOR_BYTES 64
 #define HAMILTON_DETAIL_PIN(a, b, c) __asm__("" : "+v"(a), "+v"(b), "+v"(c))
-#include <immintrin.h>  // _mm512_stream_ps/pd and _mm_sfence only
 #else
 #define HAMILTON_DETAIL_GNU_VECTORS 0
 #endif
@@ -51,13 +50,17 @@ struct gnu_vector {
 
 // Stores that bypass the cache (movntps): for an output far larger than the caches they save the
 // read of each output line before it is written (4 Mi float points: 0.59 -> 0.37 ns, below a copy).
+// Written with the builtins that _mm512_stream_ps/pd and _mm_sfence wrap: the same instructions,
+// without <immintrin.h>, which alone costs more to compile than all of hamilton.
 template <class T, class V>
 void stream_store(T* p, const V& v) noexcept {
     if constexpr (sizeof(T) == 4)
-        _mm512_stream_ps(p, v);
+        __builtin_ia32_movntps512(p, v);
     else
-        _mm512_stream_pd(p, v);
+        __builtin_ia32_movntpd512(p, v);
 }
+// Orders the streaming stores before anything that follows (sfence).
+inline void stream_fence() noexcept { __builtin_ia32_sfence(); }
 // Outputs of at least this many bytes are written with stream_store.
 inline constexpr std::size_t stream_bytes = std::size_t(8) << 20;
 inline bool aligned64(const void* p) noexcept { return reinterpret_cast<std::uintptr_t>(p) % 64 == 0; }

@@ -61,7 +61,7 @@ HAMILTON_DETAIL_NOINLINE void map_aos(const F f, const vec3<T>* HAMILTON_DETAIL_
         if (n * sizeof(vec3<T>) >= stream_bytes) {
             for (; i < n && !aligned64(out + i); ++i) f(in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
             i = map_aos_vectors<true>(f, in, out, i, n);
-            _mm_sfence();  // order the streaming stores before anything the caller does next
+            stream_fence();  // order the streaming stores before anything the caller does next
         } else {
             i = map_aos_vectors<false>(f, in, out, 0, n);
         }
@@ -101,7 +101,7 @@ HAMILTON_DETAIL_NOINLINE void map_soa(const F f, const T* HAMILTON_DETAIL_RESTRI
             misalignment(ox) == misalignment(oz)) {
             for (; i < n && !aligned64(ox + i); ++i) f(ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
             i = map_soa_vectors<true>(f, ix, iy, iz, ox, oy, oz, i, n);
-            _mm_sfence();
+            stream_fence();
         } else {
             i = map_soa_vectors<false>(f, ix, iy, iz, ox, oy, oz, 0, n);
         }
