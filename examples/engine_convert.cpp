@@ -4,6 +4,7 @@
 // every system. Exits non-zero if a converted rotation moves a converted point anywhere else, or a
 // panel's numbers do not rebuild the tool's quaternion.
 #include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -4,6 +4,7 @@
 // Compares that product with from_axis_angle over many angles, in float and double, for x, y and z.
 // Exits non-zero if either construction is further than its stated bound from the exact rotation.
 #include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -3,6 +3,7 @@
 // with hamilton and checked. Where the document is wrong, the correct value is printed beside the
 // document's claim with the reason. Exits non-zero if any printed value is wrong.
 #include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
 
 #include <cmath>
 #include <cstdio>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// Everything in hamilton except three opt-in headers, left out because each costs more to compile
-// than the rest of the library together (README "Include cost"):
-//   <hamilton/random.hpp>    random_rotation (needs <random>)
-//   <hamilton/iostream.hpp>  operator<< and operator>> (need iostreams); to_chars, to_string,
-//                            from_chars and from_string are here, in io.hpp
-//   <hamilton/glm.hpp>       the GLM bridge (needs GLM)
+// Everything in hamilton except four opt-in headers, left out because each pulls in a standard or
+// third-party header that costs more to compile than the core (README "Include cost"):
+//   <hamilton/io.hpp>        to_chars, to_string, from_chars, from_string (<charconv>, <string>)
+//   <hamilton/iostream.hpp>  operator<< and operator>> (iostreams; includes io.hpp)
+//   <hamilton/random.hpp>    random_rotation (<random>)
+//   <hamilton/glm.hpp>       the GLM bridge (GLM)
 #pragma once
 
 #include "version.hpp"
@@ -18,6 +18,4 @@
 #include "euler.hpp"
 #include "interpolation.hpp"
 #include "frames.hpp"
-#include "parse_result.hpp"
-#include "io.hpp"
 #include "batch.hpp"

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
 #include <hamilton/iostream.hpp>  // Catch2 prints quaternions with operator<<
 #include <hamilton/random.hpp>
 #include <hamilton/glm.hpp>
