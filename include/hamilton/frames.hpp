@@ -33,6 +33,7 @@
 #include "mat4.hpp"
 #include "quat.hpp"
 #include "vec3.hpp"
+#include "detail/frames_impl.hpp"
 
 namespace hamilton {
 
@@ -66,30 +67,6 @@ inline constexpr coordinate_system gltf{signed_axis::neg_x, signed_axis::pos_y, 
 inline constexpr coordinate_system opengl{signed_axis::pos_x, signed_axis::pos_y, signed_axis::neg_z};
 inline constexpr coordinate_system directx{signed_axis::pos_x, signed_axis::pos_y, signed_axis::pos_z};
 }  // namespace coordinate_systems
-
-namespace detail {
-constexpr int axis_index(signed_axis a) noexcept { return static_cast<int>(a) / 2; }
-constexpr bool axis_negative(signed_axis a) noexcept { return static_cast<int>(a) % 2 == 1; }
-template <class T>
-constexpr T component(const vec3<T>& v, int i) noexcept {
-    return i == 0 ? v.x : i == 1 ? v.y : v.z;
-}
-// The coordinate of v along the signed axis a (an exact selection and negation).
-template <class T>
-constexpr T along(const vec3<T>& v, signed_axis a) noexcept {
-    const T c = component(v, axis_index(a));
-    return axis_negative(a) ? -c : c;
-}
-// Writes value along the signed axis a into v's slot for that axis.
-template <class T>
-constexpr void put(vec3<T>& v, signed_axis a, T value) noexcept {
-    const T c = axis_negative(a) ? -value : value;
-    const int i = axis_index(a);
-    if (i == 0) v.x = c;
-    else if (i == 1) v.y = c;
-    else v.z = c;
-}
-}  // namespace detail
 
 /// The unit vector of a signed axis, e.g. neg_y -> (0, -1, 0).
 template <class T>

@@ -19,6 +19,7 @@
 
 #include "detail/fp.hpp"
 #include "vec3.hpp"
+#include "detail/quat_impl.hpp"
 
 namespace hamilton {
 
@@ -88,10 +89,6 @@ using quatl = quat<long double>;
 
 // Scalars of any arithmetic type mix with quaternions on either side of + - * /, so the document's
 // expressions compile as written: 1 - 1_i + 2_j. The scalar is converted to T.
-namespace detail {
-template <class S>
-using if_scalar = std::enable_if_t<std::is_arithmetic_v<S>, int>;
-}
 template <class T, class S, detail::if_scalar<S> = 0>
 constexpr quat<T> operator+(const quat<T>& q, S s) noexcept { return {q.x, q.y, q.z, q.w + static_cast<T>(s)}; }
 template <class T, class S, detail::if_scalar<S> = 0>
@@ -132,22 +129,6 @@ constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {-q.x, -q.y, -q.
 template <class T>
 constexpr T length_squared(const quat<T>& q) noexcept { return dot(q, q); }
 
-namespace detail {
-template <class T>
-constexpr T max_abs(const quat<T>& q) noexcept {
-    T m = max_abs(q.x, q.y, q.z), n = abs(q.w);
-    return is_nan(n) ? n : (n > m ? n : m);
-}
-template <class T>
-constexpr bool has_nan(const quat<T>& q) noexcept {
-    return is_nan(q.x) || is_nan(q.y) || is_nan(q.z) || is_nan(q.w);
-}
-template <class T>
-constexpr quat<T> nan_quat() noexcept {
-    return {quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>()};
-}
-}  // namespace detail
-
 /// |q| = sqrt(w² + x² + y² + z²), without overflow or underflow anywhere in the type's range
 /// (exact power-of-two rescaling). +inf if a component is infinite, NaN if one is NaN.
 template <class T>
@@ -160,30 +141,6 @@ inline T length(const quat<T>& q) noexcept {
     const T s = detail::square_scale(m);
     return std::sqrt(length_squared(q * s)) / s;
 }
-
-namespace detail {
-// try_normalize where |q|² is out of squares_in_range: NaN, zero, infinite or extreme components.
-// A separate function, so the common-case fast path stays small enough to inline.
-template <class T>
-std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
-    if (has_nan(q)) return std::nullopt;
-    const T m = max_abs(q);
-    if (m == T(0)) return std::nullopt;
-    if (is_inf(m)) {
-        auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
-        return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
-    }
-    const quat<T> u = q * square_scale(m);
-    const T len = std::sqrt(length_squared(u));
-    return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
-}
-// normalize where |q|² is out of squares_in_range.
-template <class T>
-quat<T> normalize_guarded(const quat<T>& q) noexcept {
-    if (has_nan(q)) return nan_quat<T>();
-    return try_normalize_guarded(q).value_or(quat<T>{});
-}
-}  // namespace detail
 
 /// q / |q|, or nothing when q is zero or has a NaN component. A quaternion with infinite components
 /// normalizes to the direction of those components (each ±1 before normalizing, the rest 0).

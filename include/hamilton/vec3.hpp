@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "detail/fp.hpp"
+#include "detail/vec3_impl.hpp"
 
 namespace hamilton {
 
@@ -54,51 +55,6 @@ constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
-namespace detail {
-// x, which the compiler may not fuse into a neighbouring add as an FMA. Contracted (g++ contracts
-// across statements whenever the target has FMA, -std=c++17 included; clang within one expression),
-// a b - c d is fma(a, b, -(c d)): not 0 when a b == c d, not the negation of c d - a b, and fused
-// differently in different inlining contexts. g++ 12's __builtin_assoc_barrier does not survive its
-// vectorizer, so g++ on an FMA target gets an empty asm (which also keeps these few operations
-// scalar); clang 15's barrier holds; clang 14's default contraction stays inside one expression, so
-// the caller's separate statements suffice. Constant evaluation never contracts.
-#if defined(__GNUC__) && !defined(__clang__) && (defined(__FMA__) || defined(__aarch64__))
-template <class T>
-inline void opaque(T& x) noexcept {  // float or double, in a vector register; emits no instruction
-#if defined(__aarch64__)
-    asm("" : "+w"(x));
-#else
-    asm("" : "+x"(x));
-#endif
-}
-#endif
-template <class T>
-constexpr T rounded(T x) noexcept {
-#if defined(__GNUC__) && !defined(__clang__) && (defined(__FMA__) || defined(__aarch64__))
-    if constexpr (!std::is_same_v<T, long double>) {  // no FMA for x87 long double
-        if (!__builtin_is_constant_evaluated()) opaque(x);
-    }
-    return x;
-#elif defined(__has_builtin)
-#if __has_builtin(__builtin_assoc_barrier)
-    return __builtin_assoc_barrier(x);
-#else
-    return x;
-#endif
-#else
-    return x;
-#endif
-}
-// a b - c d as the difference of the two rounded products, never an FMA, at every -march and
-// -ffp-contract.
-template <class T>
-constexpr T difference_of_products(T a, T b, T c, T d) noexcept {
-    const T ab = a * b;
-    const T cd = c * d;
-    return rounded(ab) - rounded(cd);
-}
-}  // namespace detail
-
 /// a × b (right-hand rule: cross(x, y) = z). Plain products, so a loop of rotate() vectorizes and
 /// may use FMA; where exact antisymmetry matters (cross(a, a) == 0 under contraction too), hamilton
 /// uses detail::cross_rounded.
@@ -107,35 +63,11 @@ constexpr vec3<T> cross(const vec3<T>& a, const vec3<T>& b) noexcept {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 
-namespace detail {
-// a × b from separately rounded products, never fused: cross_rounded(a, a) == 0 and
-// cross_rounded(b, a) == -cross_rounded(a, b) at every -march and -ffp-contract. For the
-// construction paths (from_to, look_rotation) that test for parallel vectors; not the hot loop,
-// since on g++ with FMA the barrier also keeps these operations scalar.
-template <class T>
-constexpr vec3<T> cross_rounded(const vec3<T>& a, const vec3<T>& b) noexcept {
-    return {difference_of_products(a.y, b.z, a.z, b.y), difference_of_products(a.z, b.x, a.x, b.z),
-            difference_of_products(a.x, b.y, a.y, b.x)};
-}
-}  // namespace detail
-
 /// |v|², which may overflow or underflow for extreme components; length() does not.
 template <class T>
 constexpr T length_squared(const vec3<T>& v) noexcept {
     return dot(v, v);
 }
-
-namespace detail {
-// The largest magnitude, or NaN if any argument is NaN (so callers propagate it).
-template <class T>
-constexpr T max_abs(T a, T b, T c) noexcept {
-    if (is_nan(a) || is_nan(b) || is_nan(c)) return quiet_nan<T>();
-    T m = abs(a), n = abs(b), o = abs(c);
-    if (n > m) m = n;
-    if (o > m) m = o;
-    return m;
-}
-}  // namespace detail
 
 /// |v| without overflow or underflow anywhere in the type's range; NaN if any component is NaN.
 template <class T>
@@ -147,22 +79,6 @@ inline T length(const vec3<T>& v) noexcept {
     const T s = detail::square_scale(m);
     return std::sqrt(length_squared(v * s)) / s;
 }
-
-namespace detail {
-// normalize where |v|² is out of squares_in_range: NaN, zero, infinite or extreme components.
-// A separate function, so the common-case fast path stays small enough to inline.
-template <class T>
-vec3<T> normalize_guarded(const vec3<T>& v) noexcept {
-    const T m = max_abs(v.x, v.y, v.z);
-    if (m == T(0)) return v;
-    if (is_inf(m)) {  // direction of the infinite components, NaN if any is NaN
-        auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : c - c; };
-        return normalize_guarded(vec3<T>{unit(v.x), unit(v.y), unit(v.z)});
-    }
-    const vec3<T> u = v * square_scale(m);
-    return u / std::sqrt(length_squared(u));
-}
-}  // namespace detail
 
 /// v / |v|; the zero vector (and only it) maps to zero. Any NaN component gives all-NaN.
 template <class T>

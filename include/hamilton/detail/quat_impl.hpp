@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// Internal: the machinery behind quat.hpp: the scalar-operand trait, max_abs/has_nan/nan_quat, the guarded normalize paths.
+// The public header includes it first; it declares the class templates it works on, and its
+// templates reach the public functions by argument-dependent lookup.
+#pragma once
+
+#include <cmath>
+#include <optional>
+#include <type_traits>
+
+#include "fp.hpp"
+#include "vec3_impl.hpp"
+
+namespace hamilton {
+
+template <class T>
+struct vec3;
+template <class T>
+struct quat;
+
+namespace detail {
+template <class S>
+using if_scalar = std::enable_if_t<std::is_arithmetic_v<S>, int>;
+}
+
+namespace detail {
+template <class T>
+constexpr T max_abs(const quat<T>& q) noexcept {
+    T m = max_abs(q.x, q.y, q.z), n = abs(q.w);
+    return is_nan(n) ? n : (n > m ? n : m);
+}
+template <class T>
+constexpr bool has_nan(const quat<T>& q) noexcept {
+    return is_nan(q.x) || is_nan(q.y) || is_nan(q.z) || is_nan(q.w);
+}
+template <class T>
+constexpr quat<T> nan_quat() noexcept {
+    return {quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>()};
+}
+}  // namespace detail
+
+namespace detail {
+// try_normalize where |q|² is out of squares_in_range: NaN, zero, infinite or extreme components.
+// A separate function, so the common-case fast path stays small enough to inline.
+template <class T>
+std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
+    if (has_nan(q)) return std::nullopt;
+    const T m = max_abs(q);
+    if (m == T(0)) return std::nullopt;
+    if (is_inf(m)) {
+        auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
+        return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
+    }
+    const quat<T> u = q * square_scale(m);
+    const T len = std::sqrt(length_squared(u));
+    return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
+}
+// normalize where |q|² is out of squares_in_range.
+template <class T>
+quat<T> normalize_guarded(const quat<T>& q) noexcept {
+    if (has_nan(q)) return nan_quat<T>();
+    return try_normalize_guarded(q).value_or(quat<T>{});
+}
+}  // namespace detail
+
+}  // namespace hamilton
