@@ -212,7 +212,7 @@ void run_all(const char* type) {
         };
         {
             std::vector<vec3<T>> w(n);
-            for (std::size_t i = 0; i < n; ++i) w[i] = rotate_about(d.q, d.in[i], offset);
+            for (std::size_t i = 0; i < n; ++i) w[i] = rotate_about(d.q, offset, d.in[i]);
             check_output(d, w, aos, methods[4]);
         }
         BENCHMARK_ADVANCED(bench_name(methods[5], type, n))(Catch::Benchmark::Chronometer meter) {

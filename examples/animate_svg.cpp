@@ -47,7 +47,7 @@ struct path {
     vec3d velocity(double s, bool use_squad) const {
         const double h = 1e-5;
         const quatd d = at(s + h, use_squad) * conjugate(at(s - h, use_squad));
-        return vector(log(d.w < 0 ? -d : d)) * (2 / (2 * h) / deg);
+        return vector_part(log(d.w < 0 ? -d : d)) * (2 / (2 * h) / deg);
     }
     double speed(double s, bool use_squad) const { return length(velocity(s, use_squad)); }
 };

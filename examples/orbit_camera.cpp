@@ -17,8 +17,8 @@ using namespace hamilton;
 
 namespace {
 
-constexpr float pi = 3.14159265358979f;
-constexpr float deg = pi / 180;
+constexpr float pi = hamilton::pi<float>;
+constexpr float deg = radians(1.0f);
 constexpr float eps = std::numeric_limits<float>::epsilon();
 
 // World: y up, right-handed (glTF/OpenGL). The camera looks along its local -z, local +y is its up.
@@ -61,7 +61,7 @@ int main() {
     orbit_camera cam;
     quatf raw{}, raw_shown{};  // the same turns and follow without normalize(), to show the drift
     float worst_target = 0, worst_shown = 0, worst_turn = 0, worst_lag = 0, worst_distance = 0;
-    long passes = 0;
+    long passes = 0, raw_shown_left = -1;
     bool near_pole = false;
     for (long n = 0; n < frames; ++n) {
         float yaw, pitch;
@@ -69,7 +69,12 @@ int main() {
         const quatf before = cam.target_orientation;
         const quatf turn = cam.update(yaw, pitch);
         raw = raw * turn;
-        raw_shown = slerp(raw_shown, cam.target_orientation, cam.follow);
+        // slerp needs unit inputs (checked by HAMILTON_ASSERT to |q|² within 64 float eps of 1): the
+        // chain without normalize() stops at the frame where its drift leaves that precondition.
+        if (std::fabs(length_squared(raw_shown) - 1) <= 64 * eps)
+            raw_shown = slerp(raw_shown, cam.target_orientation, cam.follow);
+        else if (raw_shown_left < 0)
+            raw_shown_left = n;
         // No lock: the turn made is the turn asked for, wherever the camera points.
         const float asked = angle_between(quatf{}, turn);
         worst_turn = std::fmax(worst_turn, std::fabs(angle_between(before, cam.target_orientation) - asked));
@@ -98,6 +103,8 @@ int main() {
     std::printf("  without normalize, | |q| - 1 | reached  %.2g (%.0f eps) for target, %.2g (%.0f eps) for shown\n",
                 double(unit_error(raw)), double(unit_error(raw) / eps), double(unit_error(raw_shown)),
                 double(unit_error(raw_shown) / eps));
+    std::printf("  without normalize, shown left slerp's unit precondition at frame %ld (-1: never)\n",
+                raw_shown_left);
     std::printf("  camera distance to the target:          5 +- %.2g\n", double(worst_distance));
     std::printf("  smooth follow lags the input by at most %.2f degrees\n", double(worst_lag / deg));
     if (!(passes > 10 && worst_turn <= 64 * eps && worst_target <= 2 * eps && worst_shown <= 2 * eps &&

@@ -147,9 +147,9 @@ int main() {
     std::printf("13  90 deg about z: %s -> %s by q (xi + yj + zk) q^-1 (3q, not unit: %s);\n"
                 "    about the centre %s: %s -> (p - c) rotated, + c = %s\n",
                 str(point).c_str(), str(rotate(qz, point)).c_str(), str(rotate_sandwich(3.0 * qz, point)).c_str(),
-                str(centre).c_str(), str(point).c_str(), str(rotate_about(qz, point, centre)).c_str());
+                str(centre).c_str(), str(point).c_str(), str(rotate_about(qz, centre, point)).c_str());
     check(near(rotate(qz, point), vec3d{0, 2, 0}) && near(rotate_sandwich(3.0 * qz, point), vec3d{0, 2, 0}) &&
-              near(rotate_about(qz, point, centre), vec3d{2, 2, 0}),
+              near(rotate_about(qz, centre, point), vec3d{2, 2, 0}),
           "rotating points");
 
     // Section 14: the axis and angle back, from a non-unit quaternion.
@@ -157,7 +157,7 @@ int main() {
     const quatd g = 2.0 * from_axis_angle(u, 100 * deg);
     const double m1 = length(g);                                       // m'
     const double mv = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z) / m1;  // m = |(b, c, d)| / m'
-    const vec3d got_axis = vector(g) / m1 / mv;
+    const vec3d got_axis = vector_part(g) / m1 / mv;
     const double got_angle = 2 * std::atan2(mv, g.w / m1);
     std::printf("14  q = %s: m' = %.6g,\n"
                 "    m = sqrt(b^2 + c^2 + d^2)/m' = sin(theta/2) = %.6g, axis = (b, c, d)/m'/m\n"
@@ -170,7 +170,7 @@ int main() {
               near(lib.axis, u) && std::fabs(lib.angle - 100 * deg) <= 8 * std::numeric_limits<double>::epsilon(),
           "axis and angle back");
     const double doc_m = std::sqrt(g.w * g.w + g.x * g.x + g.y * g.y) / m1;
-    const vec3d doc_axis = vector(g) / m1 / doc_m;
+    const vec3d doc_axis = vector_part(g) / m1 / doc_m;
     std::printf("    document: m = sqrt(a^2 + b^2 + c^2)/m' = %.6g gives axis %s of\n"
                 "    length %.6g, not a unit vector: a is the cosine part and d is left out; use b, c, d.\n",
                 doc_m, str(doc_axis).c_str(), length(doc_axis));

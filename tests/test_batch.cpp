@@ -58,7 +58,7 @@ std::vector<vec3<T>> random_points(rng& g, std::size_t n, T scale) {
 template <class T>
 vec3<long double> ref_rotate(const quat<T>& q, const vec3<T>& v) {
     const quat<long double> lq = ref(q) / length(ref(q));
-    return vector(lq * quat<long double>::pure(ref(v)) * conjugate(lq));
+    return vector_part(lq * quat<long double>::pure(ref(v)) * conjugate(lq));
 }
 
 // max |got_i - want_i| in units of eps * mag: the error in ulps of a chosen magnitude (|v| for a
@@ -200,7 +200,7 @@ TEMPLATE_TEST_CASE("batch transform and rotate_about equal their single-point fo
             bits_soa = bits_soa && same(vec3<T>{ox[i], oy[i], oz[i]}, out[i], mag) &&
                        same(vec3<T>{ax[i], ay[i], az[i]}, about[i], mag_about);
             // Against the single-point rotate_about (quaternion form): ulps of the magnitudes involved.
-            const vec3<T> want = rotate_about(q, in[i], t);
+            const vec3<T> want = rotate_about(q, t, in[i]);
             worst_single = std::max(worst_single, ulps_of(about[i], ref(want),
                                                           std::max(length(ref(in[i] - t)), length(ref(t)))));
         }
@@ -250,20 +250,12 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
     }
 }
 
-TEMPLATE_TEST_CASE("batch rotate: a non-unit q rotates by q / |q|, a zero q gives NaN", "[batch]",
-                   HAMILTON_REAL_TYPES) {
+TEMPLATE_TEST_CASE("batch rotate: NaN in a point stays in that point (non-unit q: test_preconditions.cpp)",
+                   "[batch]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(505);
     const quat<T> u = random_unit<T>(g);
-    const quat<T> big = u * T(3);  // to_mat3 divides by |q|²: the rotation of u, with no scaling
     std::vector<vec3<T>> in = random_points<T>(g, 20, T(1)), out(20);
-    rotate(big, in.data(), out.data(), in.size());
-    for (std::size_t i = 0; i < in.size(); ++i)
-        CHECK(ulps_of(out[i], ref_rotate(u, in[i]), length(ref(in[i]))) <= ulps::arithmetic);
-    rotate(quat<T>{0, 0, 0, 0}, in.data(), out.data(), in.size());
-    bool all_nan = true;
-    for (const auto& p : out) all_nan = all_nan && std::isnan(p.x) && std::isnan(p.y) && std::isnan(p.z);
-    CHECK(all_nan);
     // NaN in a point stays in that point only.
     in[5].y = std::numeric_limits<T>::quiet_NaN();
     rotate(u, in.data(), out.data(), in.size());

@@ -21,8 +21,8 @@ TEMPLATE_TEST_CASE("convention 1: storage and construction order is x, y, z, w; 
     constexpr quat<T> q{1, 2, 3, 4};
     // quat{x, y, z, w} is w + xi + yj + zk: the document's a = w, b = x, c = y, d = z.
     STATIC_REQUIRE(q == quat<T>(4 + 1_i + 2_j + 3_k));
-    STATIC_REQUIRE(real(q) == T(4));
-    STATIC_REQUIRE(vector(q) == vec3<T>{1, 2, 3});
+    STATIC_REQUIRE(real_part(q) == T(4));
+    STATIC_REQUIRE(vector_part(q) == vec3<T>{1, 2, 3});
     // Memory order is the storage order, with no padding.
     STATIC_REQUIRE(sizeof(quat<T>) == 4 * sizeof(T));
     T raw[4];
@@ -37,7 +37,7 @@ TEMPLATE_TEST_CASE("convention 1: storage and construction order is x, y, z, w; 
 TEMPLATE_TEST_CASE("convention 2: a * b applies b first, then a (p -> q p q^-1)", "[conventions][quat][rotation]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
-    const T quarter = detail::pi<T> / T(2);
+    const T quarter = hamilton::pi<T> / T(2);
     const quat<T> a = from_axis_angle(vec3<T>{1, 0, 0}, quarter);  // 90° about x
     const quat<T> b = from_axis_angle(vec3<T>{0, 1, 0}, quarter);  // 90° about y
     const vec3<T> z{0, 0, 1};
@@ -49,14 +49,14 @@ TEMPLATE_TEST_CASE("convention 2: a * b applies b first, then a (p -> q p q^-1)"
     CHECK(error_ulps(to_mat3(a * b), to_mat3(a) * to_mat3(b)) <= ulps::division);
     // A point moves by q p q^-1.
     const vec3<T> p{T(0.3), T(-0.4), T(0.5)};
-    CHECK(error_ulps(rotate(a, p), vector(ref(a) * quat<long double>::pure(ref(p)) * inverse(ref(a)))) <=
+    CHECK(error_ulps(rotate(a, p), vector_part(ref(a) * quat<long double>::pure(ref(p)) * inverse(ref(a)))) <=
           ulps::division);
 }
 
 TEMPLATE_TEST_CASE("convention 3: radians, and a positive angle is counterclockwise seen from the axis tip",
                    "[conventions][quat][rotation]", HAMILTON_REAL_TYPES) {
     using T = TestType;
-    const T quarter = detail::pi<T> / T(2);  // radians: a quarter turn is π/2, not 90
+    const T quarter = hamilton::pi<T> / T(2);  // radians: a quarter turn is π/2, not 90
     const vec3<T> x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
     // Right-hand rule: about z, x -> y; about x, y -> z; about y, z -> x.
     CHECK(error_ulps(rotate(from_axis_angle(z, quarter), x), ref(y)) <= ulps::division);
@@ -148,7 +148,7 @@ TEMPLATE_TEST_CASE("rotation convention: to_axis_angle gives an angle in [0, π]
     CHECK(to_axis_angle(quat<T>{}).axis == vec3<T>{1, 0, 0});
     CHECK(to_axis_angle(quat<T>{}).angle == T(0));
     const axis_angle<T> aa = to_axis_angle(from_axis_angle(vec3<T>{0, 1, 0}, T(4)));  // 4 rad > π
-    CHECK(error_ulps(aa.angle, 2 * detail::pi<long double> - 4) <= ulps::transcendental);
+    CHECK(error_ulps(aa.angle, 2 * hamilton::pi<long double> - 4) <= ulps::transcendental);
     CHECK(error_ulps(aa.axis, vec3<long double>{0, -1, 0}) <= ulps::arithmetic);
 }
 

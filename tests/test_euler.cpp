@@ -99,7 +99,7 @@ long double lock_distance(euler_order o, long double middle) {
 
 template <class T>
 euler_angles<T> random_in_range(rng& g, euler_order o, long double margin) {
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     const T lo = is_proper_euler(o) ? T(margin) : -pi / 2 + T(margin);
     const T hi = is_proper_euler(o) ? pi - T(margin) : pi / 2 - T(margin);
     return {uniform<T>(g, -pi * T(0.999), pi * T(0.999)), uniform<T>(g, lo, hi),
@@ -108,7 +108,7 @@ euler_angles<T> random_in_range(rng& g, euler_order o, long double margin) {
 
 template <class T>
 bool in_ranges(const euler_angles<T>& a, euler_order o) {
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     const bool outer = a.a0 > -pi && a.a0 <= pi && a.a2 > -pi && a.a2 <= pi;
     const bool middle = is_proper_euler(o) ? (a.a1 >= T(0) && a.a1 <= pi) : (a.a1 >= -pi / 2 && a.a1 <= pi / 2);
     return outer && middle;
@@ -129,7 +129,7 @@ TEMPLATE_TEST_CASE("from_euler is the product of one axis rotation per angle in 
     for (euler_order o : all_orders)
         for (euler_frame f : all_frames)
             for (int n = 0; n < 200; ++n) {
-                const T span = T(2) * detail::pi<T>;
+                const T span = T(2) * hamilton::pi<T>;
                 const euler_angles<T> a{uniform<T>(g, -span, span), uniform<T>(g, -span, span), uniform<T>(g, -span, span)};
                 const quat<T> q = from_euler(a, o, f);
                 INFO(name(o) << " " << name(f) << " " << a.a0 << " " << a.a1 << " " << a.a2);
@@ -170,7 +170,7 @@ TEMPLATE_TEST_CASE("to_euler inverts from_euler inside the ranges away from lock
                 CHECK_FALSE(r.gimbal_lock);
                 CHECK(in_ranges(r.angles, o));
                 CHECK(error_ulps(r.angles.a1, (long double)a.a1) * std::fabs((long double)a.a1) <=
-                      angle_ulps * detail::pi<long double>);
+                      angle_ulps * hamilton::pi<long double>);
                 CHECK(angle_distance(r.angles.a0, a.a0) <= outer_tolerance<T>(d));
                 CHECK(angle_distance(r.angles.a2, a.a2) <= outer_tolerance<T>(d));
             }
@@ -197,7 +197,7 @@ TEMPLATE_TEST_CASE("from_euler(to_euler(q)) is q for every rotation, lock includ
 TEMPLATE_TEST_CASE("to_euler at gimbal lock: flag, snapped middle angle, a2 = 0, a0 carries the rotation",
                    "[euler][lock]", HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     rng g(304);
     for (euler_order o : all_orders)
         for (euler_frame f : all_frames) {
@@ -305,11 +305,11 @@ TEMPLATE_TEST_CASE("to_euler_closest returns the input triple when the reference
             for (int n = 0; n < 100; ++n) {
                 // Any angles (not range-reduced, either branch), away from lock.
                 euler_angles<T> a = random_in_range<T>(g, o, 0.05L);
-                const T turn = T(2) * detail::pi<T>;
+                const T turn = T(2) * hamilton::pi<T>;
                 a.a0 += turn * T(int(g() % 5) - 2);
                 a.a2 += turn * T(int(g() % 5) - 2);
                 if (g() % 2) {  // the other branch, also shifted
-                    a = {a.a0 + detail::pi<T>, is_proper_euler(o) ? -a.a1 : detail::pi<T> - a.a1, a.a2 - detail::pi<T>};
+                    a = {a.a0 + hamilton::pi<T>, is_proper_euler(o) ? -a.a1 : hamilton::pi<T> - a.a1, a.a2 - hamilton::pi<T>};
                 }
                 a.a1 += turn * T(int(g() % 3) - 1);
                 const euler_angles<T> nudged{a.a0 + T(0.3), a.a1 - T(0.2), a.a2 + T(0.25)};
@@ -328,7 +328,7 @@ TEMPLATE_TEST_CASE("to_euler_closest returns the input triple when the reference
 TEMPLATE_TEST_CASE("to_euler_closest is no farther than any equivalent triple found by brute force",
                    "[euler][closest]", HAMILTON_REAL_TYPES) {
     using T = TestType;
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     rng g(307);
     for (euler_order o : all_orders)
         for (euler_frame f : all_frames)
@@ -360,7 +360,7 @@ TEMPLATE_TEST_CASE("to_euler_closest is no farther than any equivalent triple fo
 TEMPLATE_TEST_CASE("to_euler_closest at lock picks the nearest point of the one-parameter family",
                    "[euler][closest][lock]", HAMILTON_REAL_TYPES) {
     using T = TestType;
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     rng g(308);
     for (euler_order o : all_orders)
         for (euler_frame f : all_frames) {
@@ -387,7 +387,7 @@ TEMPLATE_TEST_CASE("to_euler_closest at lock picks the nearest point of the one-
                                                                                : ql * inverse(q1 * q0);
                     const long double c = ax[2] == 0 ? rest.x : ax[2] == 1 ? rest.y : rest.z;
                     long double a2 = 2 * std::atan2(c, rest.w);
-                    const long double turn = 2 * detail::pi<long double>;
+                    const long double turn = 2 * hamilton::pi<long double>;
                     a2 += turn * std::round(((long double)reference.a2 - a2) / turn);
                     const long double d0 = t - reference.a0, d2 = a2 - reference.a2;
                     return d0 * d0 + d2 * d2;
@@ -527,7 +527,7 @@ TEMPLATE_TEST_CASE("GLM eulerAngles at exact lock: how often it is wrong, and ou
     rng g(310);
     int glm_wrong = 0, total = 0;
     for (int n = 0; n < 500; ++n)
-        for (T s : {detail::pi<T> / 2, -detail::pi<T> / 2}) {
+        for (T s : {hamilton::pi<T> / 2, -hamilton::pi<T> / 2}) {
             const quat<T> q = from_euler(euler_angles<T>{uniform<T>(g, -T(3), T(3)), s, uniform<T>(g, -T(3), T(3))},
                                          euler_order::xyz, euler_frame::extrinsic);
             ++total;
@@ -605,7 +605,7 @@ TEMPLATE_TEST_CASE("gtx/euler_angles eulerAngleABC(t1, t2, t3) is intrinsic abc,
 TEMPLATE_TEST_CASE("gtx/euler_angles extractEulerAngleABC at lock: rebuilt rotation vs ours", "[euler][glm][lock]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
-    const T pi = detail::pi<T>;
+    const T pi = hamilton::pi<T>;
     rng g(312);
     for (const glm_sequence<T>& s : glm_sequences<T>()) {
         const std::array<T, 2> singular = is_proper_euler(s.order) ? std::array<T, 2>{T(0), pi}

@@ -207,7 +207,7 @@ TEST_CASE("a turn keeps its look across a handedness change", "[frames]") {
     for (const auto& a : presets)
         for (const auto& b : presets) {
             INFO(a.name << " -> " << b.name);
-            const quatd yaw = from_axis_angle(to_vector<double>(a.system.up), detail::pi<double> / 2);
+            const quatd yaw = from_axis_angle(to_vector<double>(a.system.up), hamilton::pi<double> / 2);
             const vec3d f = rotate(yaw, to_vector<double>(a.system.forward));
             // Where forward went, in a's semantic terms (±right), is where it goes in b's.
             const double side_a = dot(f, to_vector<double>(a.system.right));
@@ -218,6 +218,6 @@ TEST_CASE("a turn keeps its look across a handedness change", "[frames]") {
         }
     // Unity (left-handed): a positive angle about +Y turns forward (+Z) toward right (+X), clockwise
     // seen from above; in OpenGL (right-handed) the same-looking rotation has the opposite sign.
-    const vec3d turned = rotate(from_axis_angle(vec3d{0, 1, 0}, detail::pi<double> / 2), vec3d{0, 0, 1});
+    const vec3d turned = rotate(from_axis_angle(vec3d{0, 1, 0}, hamilton::pi<double> / 2), vec3d{0, 0, 1});
     CHECK(turned.x > 0.99);
 }

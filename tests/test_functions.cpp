@@ -157,8 +157,8 @@ TEMPLATE_TEST_CASE("exp: exp(0) = 1, exp(log 1) = 1, exp(1) = e, e^w is kept", "
     CHECK(error_ulps(exp(Q{1, 0, 0, 2}), lquat{e2 * std::sin(1.0L), 0, 0, e2 * std::cos(1.0L)}) <=
           ulps::transcendental);
     // e^(πi) = −1, e^(πj/2) = j.
-    CHECK(error_ulps(exp(Q{detail::pi<T>, 0, 0, 0}), lquat::real(-1)) <= ulps::transcendental);
-    CHECK(error_ulps(exp(Q{0, detail::pi<T> / 2, 0, 0}), lquat{0, 1, 0, 0}) <= ulps::transcendental);
+    CHECK(error_ulps(exp(Q{hamilton::pi<T>, 0, 0, 0}), lquat::real(-1)) <= ulps::transcendental);
+    CHECK(error_ulps(exp(Q{0, hamilton::pi<T> / 2, 0, 0}), lquat{0, 1, 0, 0}) <= ulps::transcendental);
     // A tiny vector part is kept exactly (no 0/0, no collapse to 1).
     CHECK(exp(Q{T(1e-20), 0, 0, 0}) == Q{T(1e-20), 0, 0, 1});
     const T dmin = std::numeric_limits<T>::denorm_min();
@@ -225,7 +225,7 @@ TEMPLATE_TEST_CASE("log: principal branch, log(−r) = ln r + πi, log(0) = −i
     using T = TestType;
     using Q = quat<T>;
     CHECK(log(Q{}) == Q{0, 0, 0, 0});
-    CHECK(log(Q::real(-1)) == Q{detail::pi<T>, 0, 0, 0});
+    CHECK(log(Q::real(-1)) == Q{hamilton::pi<T>, 0, 0, 0});
     CHECK(error_ulps(log(Q::real(-4)), lquat{pi_l, 0, 0, std::log(4.0L)}) <= ulps::transcendental);
     CHECK(error_ulps(log(Q::real(std::exp(T(1)))), lquat::real(1)) <= ulps::transcendental);
     CHECK(error_ulps(log(Q{1, 0, 0, 0}), lquat{pi_l / 2, 0, 0, 0}) <= ulps::transcendental);
@@ -255,7 +255,7 @@ TEMPLATE_TEST_CASE("log of a unit quaternion near 1: the real part is ~0 to ulps
     CHECK(w.ulps <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("log against the reference over the whole exponent range; |vector(log q)| ≤ π",
+TEMPLATE_TEST_CASE("log against the reference over the whole exponent range; |vector_part(log q)| ≤ π",
                    "[functions][log][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(42);
@@ -265,7 +265,7 @@ TEMPLATE_TEST_CASE("log against the reference over the whole exponent range; |ve
         const quat<T> q = random_general<T>(g, wide<T>);
         const quat<T> l = log(q);
         w.add(error_ulps(l, ref_::log(ref(q))), q);
-        outside += length(vector(l)) > detail::pi<T> * (1 + 4 * eps<T>);
+        outside += length(vector_part(l)) > hamilton::pi<T> * (1 + 4 * eps<T>);
     }
     INFO("worst " << w.input);
     CHECK(w.ulps <= ulps::transcendental);

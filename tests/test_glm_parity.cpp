@@ -66,13 +66,13 @@ TEMPLATE_TEST_CASE("parity: exp of pure quaternions, log, and sqrt/pow where GLM
     for (int n = 0; n < n_random; ++n) {
         // exp: GLM ignores w, so only pure quaternions with |v| above GLM's epsilon cut agree.
         const quat<T> v = quat<T>::pure(random_vec3<T>(g, 4));
-        if (length(vector(v)) > T(1e-3)) w_exp.add(error_ulps(exp(v), ref(from_glm(glm::exp(to_glm(v))))), v);
+        if (length(vector_part(v)) > T(1e-3)) w_exp.add(error_ulps(exp(v), ref(from_glm(glm::exp(to_glm(v))))), v);
         // log: agrees while |v| is above GLM's epsilon cut (absolute, not relative) and |q|² in range.
         const quat<T> q = random_general<T>(g, 3);
         w_log.add(error_ulps(log(q), ref(from_glm(glm::log(to_glm(q))))), q);
         // sqrt and pow: agree while w > −cos(½)|q| (else GLM loses w's sign) and |v|² > epsilon.
         const quat<T> r = random_general<T>(g, 1);
-        if (r.w > T(-0.87) * length(r) && length_squared(vector(r)) > T(1e-3)) {
+        if (r.w > T(-0.87) * length(r) && length_squared(vector_part(r)) > T(1e-3)) {
             ++pow_cases;
             w_sqrt.add(error_ulps(sqrt(r), ref(from_glm(glm::sqrt(to_glm(r))))), r);
             const T t = uniform<T>(g, -2, 2);
@@ -298,7 +298,7 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::log overflows, drops tiny vector parts, pick
     // −1 + εj: GLM π i (a fixed axis), right ≈ π j.
     const Q nj{0, eps<T> / 8, 0, -1};
     const Q gj = from_glm(glm::log(to_glm(nj)));
-    CHECK(gj.x == detail::pi<T>);
+    CHECK(gj.x == hamilton::pi<T>);
     CHECK(gj.y == 0);
     CHECK(error_ulps(log(nj), ref_::log(ref(nj))) <= ulps::transcendental);
     CHECK(log(nj).y > T(3.14));

@@ -3,6 +3,10 @@
 // ±inf, NaN, non-unit and zero quaternions, zero and parallel vectors. Each row of a table is one
 // call and the result its header documents (or, where none was documented, the one now documented
 // there). Runs under ASan+UBSan in the test-sanitize preset with no report.
+// A row that breaks a unit_* precondition (a zero or infinite "unit" quaternion) checks the answer
+// the function gives with assertions off: HAMILTON_ASSERT records here instead of aborting, and
+// tests/test_preconditions.cpp checks that each such precondition check fires.
+#include "support/record_assert.hpp"
 #include "support/support.hpp"
 
 #include <hamilton/batch.hpp>
@@ -248,7 +252,7 @@ table<T> functions_table() {
     using Q = quat<T>;
     using L = long double;
     table<T> t;
-    const L pi = detail::pi<L>;
+    const L pi = hamilton::pi<L>;
     const Q zero{0, 0, 0, 0}, nzero{H::nz, H::nz, H::nz, H::nz}, one{};
     const Q nan_w{0, 0, 0, H::nan}, nan_x{H::nan, 0, 0, 1};
     const Q inf_w{0, 0, 0, H::inf}, ninf_w{0, 0, 0, -H::inf}, inf_x{H::inf, 0, 0, 0};
@@ -374,7 +378,7 @@ table<T> rotation_table() {
     const Q zero{0, 0, 0, 0}, one{}, nan_x{H::nan, 0, 0, 1}, inf_w{0, 0, 0, H::inf}, max4{H::max, H::max, H::max, H::max};
     const Q den_q{H::den, 0, 0, 2 * H::den};
     const V vz{}, x{1, 0, 0}, v123{1, 2, 3}, nan_v{H::nan, 0, 0};
-    const Q z90 = from_axis_angle(V{0, 0, 1}, detail::pi<T> / 2);
+    const Q z90 = from_axis_angle(V{0, 0, 1}, hamilton::pi<T> / 2);
 
     t.is("from_axis_angle(zero axis, 1) = identity", from_axis_angle(vz, T(1)), one, true);
     t.is("from_axis_angle(x, 0) = identity", from_axis_angle(x, T(0)), one, true);
@@ -382,8 +386,8 @@ table<T> rotation_table() {
     t.all_nan("from_axis_angle(nan axis, 1)", from_axis_angle(nan_v, T(1)));
     t.all_nan("from_axis_angle(x, nan)", from_axis_angle(x, H::nan));
     t.all_nan("from_axis_angle(x, inf)", from_axis_angle(x, H::inf));
-    t.near("from_axis_angle(den axis, pi)", from_axis_angle(V{H::den, 0, 0}, detail::pi<T>), quat<L>{1, 0, 0, 0}, 1);
-    t.near("from_axis_angle(max axis, pi)", from_axis_angle(V{H::max, H::max, 0}, detail::pi<T>),
+    t.near("from_axis_angle(den axis, pi)", from_axis_angle(V{H::den, 0, 0}, hamilton::pi<T>), quat<L>{1, 0, 0, 0}, 1);
+    t.near("from_axis_angle(max axis, pi)", from_axis_angle(V{H::max, H::max, 0}, hamilton::pi<T>),
            quat<L>{std::sqrt(0.5L), std::sqrt(0.5L), 0, 0}, 1);
 
     t.is("rotate(identity, v) = v", rotate(one, v123), v123, true);
@@ -423,7 +427,7 @@ table<T> rotation_query_table() {
     using M = mat3<T>;
     using L = long double;
     table<T> t;
-    const L pi = detail::pi<L>;
+    const L pi = hamilton::pi<L>;
     const Q zero{0, 0, 0, 0}, one{}, nan_x{H::nan, 0, 0, 1}, max4{H::max, H::max, H::max, H::max};
     const V vz{}, x{1, 0, 0}, y{0, 1, 0}, nan_v{H::nan, 0, 0};
 
@@ -509,7 +513,7 @@ table<T> interpolation_table() {
     t.all_nan("slerp(a, b, nan)", slerp(a, b, H::nan));
     {
         // b = -a exactly: the documented full turn a (cos pi t + k sin pi t).
-        const L h = 0.5L * detail::pi<L>;
+        const L h = 0.5L * hamilton::pi<L>;
         const quat<L> al(a);
         t.near("slerp_no_flip(a, -a, 0.5) = a k", slerp_no_flip(a, -a, T(0.5)),
                al * quat<L>{0, 0, std::sin(h), std::cos(h)}, 2);
@@ -581,7 +585,7 @@ table<T> euler_table() {
     t.all_nan("from_euler(nan, 0, 0)", from_euler(E{H::nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic));
     t.all_nan("from_euler(inf, 0, 0)", from_euler(E{H::inf, 0, 0}, euler_order::xyz, euler_frame::intrinsic));
     t.is("from_euler(0, 0, 0) = identity", from_euler(E{}, euler_order::zyx, euler_frame::extrinsic), one);
-    t.near("from_euler(-0, pi/2, 0) at lock", from_euler(E{H::nz, detail::pi<T> / 2, 0}, euler_order::xyz, euler_frame::intrinsic),
+    t.near("from_euler(-0, pi/2, 0) at lock", from_euler(E{H::nz, hamilton::pi<T> / 2, 0}, euler_order::xyz, euler_frame::intrinsic),
            quat<L>{0, std::sqrt(0.5L), 0, std::sqrt(0.5L)}, 2);
     return t;
 }
@@ -595,7 +599,7 @@ table<T> frames_batch_io_table() {
     using V = vec3<T>;
     using L = long double;
     table<T> t;
-    const Q z90 = from_axis_angle(V{0, 0, 1}, detail::pi<T> / 2);
+    const Q z90 = from_axis_angle(V{0, 0, 1}, hamilton::pi<T> / 2);
     // Coordinate conversions only permute and negate: hostile values pass through exactly.
     const V odd{H::nz, H::inf, H::den};
     const V c = convert(convert(odd, coordinate_systems::unity, coordinate_systems::opengl), coordinate_systems::opengl, coordinate_systems::unity);

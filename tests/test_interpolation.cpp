@@ -411,7 +411,7 @@ TEST_CASE("random_rotation is uniform over rotations (Kolmogorov-Smirnov) and de
     for (int i = 0; i < n; ++i) {
         const quatd q = random_rotation<double>(gen);
         REQUIRE(is_unit(q, ulps::arithmetic));
-        angles.push_back(2 * std::atan2(length(vector(q)), std::fabs(q.w)));
+        angles.push_back(2 * std::atan2(length(vector_part(q)), std::fabs(q.w)));
         zs.push_back(rotate(q, vec3d{1, 0, 0}).z);
     }
     auto ks = [](std::vector<double> v, auto cdf) {
@@ -425,13 +425,13 @@ TEST_CASE("random_rotation is uniform over rotations (Kolmogorov-Smirnov) and de
         return d;
     };
     const double crit = 1.95 / std::sqrt(double(n));
-    CHECK(ks(angles, [](double t) { return (t - std::sin(t)) / detail::pi<double>; }) < crit);
+    CHECK(ks(angles, [](double t) { return (t - std::sin(t)) / hamilton::pi<double>; }) < crit);
     CHECK(ks(zs, [](double z) { return (z + 1) / 2; }) < crit);
     // The same test rejects a plausible wrong sampler: a uniform axis with a uniform angle.
     std::vector<double> wrong;
     rng g(17);
-    for (int i = 0; i < n; ++i) wrong.push_back(uniform<double>(g, 0, detail::pi<double>));
-    CHECK(ks(wrong, [](double t) { return (t - std::sin(t)) / detail::pi<double>; }) > crit);
+    for (int i = 0; i < n; ++i) wrong.push_back(uniform<double>(g, 0, hamilton::pi<double>));
+    CHECK(ks(wrong, [](double t) { return (t - std::sin(t)) / hamilton::pi<double>; }) > crit);
     // Deterministic for a given generator state, in any precision.
     std::mt19937 g1(5), g2(5);
     CHECK(random_rotation<float>(g1) == random_rotation<float>(g2));

@@ -11,8 +11,6 @@ using namespace hamilton;
 using namespace hamilton::test;
 
 namespace {
-template <class T>
-constexpr T pi = detail::pi<T>;
 
 // The trace-only conversion found in many code bases (and the first branch of every Shepperd
 // implementation): w = sqrt(1 + trace) / 2, vector part from the antisymmetric part over 4w.

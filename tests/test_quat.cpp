@@ -70,8 +70,8 @@ TEMPLATE_TEST_CASE("construction: brace order is storage order, default is the i
     STATIC_REQUIRE(q.y == 2);
     STATIC_REQUIRE(q.z == 3);
     STATIC_REQUIRE(q.w == 4);
-    STATIC_REQUIRE(real(q) == 4);
-    STATIC_REQUIRE(vector(q) == vec3<T>{1, 2, 3});
+    STATIC_REQUIRE(real_part(q) == 4);
+    STATIC_REQUIRE(vector_part(q) == vec3<T>{1, 2, 3});
     STATIC_REQUIRE(Q{} == Q{0, 0, 0, 1});
     STATIC_REQUIRE(Q::real(5) == Q{0, 0, 0, 5});
     STATIC_REQUIRE(Q::pure({1, 2, 3}) == Q{1, 2, 3, 0});
@@ -255,7 +255,7 @@ TEMPLATE_TEST_CASE("non-commutativity: pq − qp = 2 (v_p × v_q), and real scal
         const quat<T> p = random_general<T>(g, 2), q = random_general<T>(g, 2);
         const T s = uniform<T>(g, -10, 10);
         const auto P = ref(p), Q = ref(q);
-        const auto c = cross(vector(P), vector(Q));
+        const auto c = cross(vector_part(P), vector_part(Q));
         const quat<long double> want{2 * c.x, 2 * c.y, 2 * c.z, 0};
         w.add(error_ulps_of(p * q - q * p, want, ref_::abs(P) * ref_::abs(Q)), p);
         differ += p * q != q * p;

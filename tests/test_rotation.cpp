@@ -16,8 +16,6 @@ using namespace hamilton::literals;
 
 namespace {
 template <class T>
-constexpr T pi = detail::pi<T>;
-template <class T>
 vec3<T> vx() { return {T(1), T(0), T(0)}; }
 template <class T>
 vec3<T> vy() { return {T(0), T(1), T(0)}; }
@@ -192,7 +190,7 @@ TEMPLATE_TEST_CASE("rotate agrees with the sandwich q (0, v) q^-1, the matrix an
     for (int n = 0; n < 4000; ++n) {
         const quat<T> q = random_unit<T>(g);
         const vec3<T> v = random_vec3<T>(g, T(100));
-        const vec3<long double> want = vector(ref(q) * quat<long double>::pure(ref(v)) * inverse(ref(q)));
+        const vec3<long double> want = vector_part(ref(q) * quat<long double>::pure(ref(v)) * inverse(ref(q)));
         const vec3<T> got = rotate(q, v);
         fast.add(error_ulps(got, want), q);
         sandwich.add(error_ulps(rotate_sandwich(q, v), want), q);
@@ -229,7 +227,7 @@ TEMPLATE_TEST_CASE("rotate_about is section 13's translate, rotate, translate ba
     using T = TestType;
     // A quarter turn about +z around the centre (1, 1, 0) takes (2, 1, 0) to (1, 2, 0).
     const quat<T> q = from_axis_angle(vz<T>(), pi<T> / T(2));
-    const vec3<T> p = rotate_about(q, vec3<T>{2, 1, 5}, vec3<T>{1, 1, 0});
+    const vec3<T> p = rotate_about(q, vec3<T>{1, 1, 0}, vec3<T>{2, 1, 5});
     CHECK(error_ulps(p, vec3<long double>{1, 2, 5}) <= ulps::arithmetic);
     CHECK(rotate_about(q, vec3<T>{1, 1, 0}, vec3<T>{1, 1, 0}) == vec3<T>{1, 1, 0});  // the centre is fixed
     rng g(1313);
@@ -237,7 +235,7 @@ TEMPLATE_TEST_CASE("rotate_about is section 13's translate, rotate, translate ba
         const quat<T> r = random_unit<T>(g);
         const vec3<T> pt = random_vec3<T>(g), c = random_vec3<T>(g);
         const vec3<long double> want = ref(c) + rotate_sandwich(ref(r), ref(pt) - ref(c));
-        CHECK(error_ulps(rotate_about(r, pt, c), want) <= ulps::division * 2);
+        CHECK(error_ulps(rotate_about(r, c, pt), want) <= ulps::division * 2);
     }
 }
 
@@ -322,7 +320,7 @@ TEMPLATE_TEST_CASE("from_to maps u to v along the shortest arc, on seeded random
         // Shortest arc: the rotation angle is the angle between u and v, the axis is along u × v.
         const long double want_angle = std::atan2(length(cross(uh, vh)), dot(uh, vh));
         angle.add(error_ulps(to_axis_angle(q).angle, want_angle), q);
-        const vec3<long double> ax = vector(ref(q));
+        const vec3<long double> ax = vector_part(ref(q));
         CHECK(std::fabs(dot(ax, uh)) <= 8 * eps<T>);
         CHECK(std::fabs(dot(ax, vh)) <= 8 * eps<T>);
         unit.add(error_ulps(length(q), 1.0L), q);
@@ -346,7 +344,7 @@ TEMPLATE_TEST_CASE("from_to is stable for parallel and antiparallel inputs; zero
     for (const vec3<T>& a : {vx<T>(), vy<T>(), vz<T>(), u, vec3<T>{-1, 1e-3f, 0}}) {
         const quat<T> q = from_to(a, -a);
         CHECK(q.w == T(0));
-        CHECK(std::fabs(dot(vector(q), normalize(a))) <= eps<T>);
+        CHECK(std::fabs(dot(vector_part(q), normalize(a))) <= eps<T>);
         CHECK(error_ulps(rotate(q, normalize(a)), -normalize(ref(a))) <= ulps::division);
     }
     CHECK(from_to(vx<T>(), -vx<T>()) == quat<T>{0, 0, 1, 0});  // x -> -x: half turn about z
@@ -577,14 +575,14 @@ TEMPLATE_TEST_CASE("swing_twist: q == swing * twist, twist about the axis, swing
         const swing_twist_parts<T> st = swing_twist(q, axis);
         recompose.add(error_ulps(st.swing * st.twist, ref(q)), q);
         const vec3<long double> ah = normalize(ref(axis));
-        twist_axis.add(static_cast<double>(length(cross(vector(ref(st.twist)), ah)) / eps<T>), q);
-        swing_perp.add(static_cast<double>(std::fabs(dot(vector(ref(st.swing)), ah)) / eps<T>), q);
+        twist_axis.add(static_cast<double>(length(cross(vector_part(ref(st.twist)), ah)) / eps<T>), q);
+        swing_perp.add(static_cast<double>(std::fabs(dot(vector_part(ref(st.swing)), ah)) / eps<T>), q);
         CHECK(st.swing.w >= T(0));
         CHECK(error_ulps(length(st.twist), 1.0L) <= ulps::arithmetic);
         // The swing is the shortest arc from the axis to where q takes it. Both factors are
         // conditioned by 1 / cos(swing angle / 2) = 1 / |(w, projection)| (undefined at a half-turn
         // swing), so judge the error in that unit.
-        const long double cond = length(quat<long double>{dot(vector(ref(q)), ah) * ah, (long double)q.w});
+        const long double cond = length(quat<long double>{dot(vector_part(ref(q)), ah) * ah, (long double)q.w});
         swing_arc.add(static_cast<double>(rotation_distance(st.swing, from_to(ah, rotate(ref(q), ah))) * cond / eps<T>), q);
     }
     HAMILTON_CHECK_WORST(recompose, ulps::division);

@@ -155,7 +155,7 @@ constexpr vec3<T> convert_axial(const vec3<T>& v, const coordinate_system& from,
 /// quaternion of M R Mᵀ. convert(q) rotates convert(p) to convert(rotate(q, p)). Exact.
 template <class T>
 constexpr quat<T> convert(const quat<T>& q, const coordinate_system& from, const coordinate_system& to) noexcept {
-    return {convert_axial(vector(q), from, to), q.w};
+    return {convert_axial(vector_part(q), from, to), q.w};
 }
 
 /// A linear map given in `from` (rotation, scale, inertia tensor), in `to`'s coordinates: M A Mᵀ. Exact.

@@ -89,7 +89,7 @@ T length_pow(const quat<T>& q, T t) noexcept {
 template <class T>
 quat<T> exp(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     // v̂ sin θ, formed so that no intermediate overflows or underflows.
     const vec3<T> s = theta < T(1) ? v * detail::sinc(theta) : (v / theta) * std::sin(theta);
@@ -110,7 +110,7 @@ quat<T> log(const quat<T>& q) noexcept {
         r.w += std::log(T(2));
         return r;
     }
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     const T re = detail::log_length(q);
     if (theta == T(0)) return {q.w < T(0) ? detail::pi<T> : T(0), T(0), T(0), re};
@@ -134,10 +134,10 @@ quat<T> pow(const quat<T>& q, S exponent) noexcept {
         // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t.
         const quat<T> h = pow(q * T(0.5), t);
         const T f = std::pow(T(2), t);
-        return {detail::scale_keep_zero(vector(h), f), h.w * f};
+        return {detail::scale_keep_zero(vector_part(h), f), h.w * f};
     }
     if (detail::max_abs(q) == T(0)) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
     // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
@@ -160,7 +160,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
     if (detail::is_inf(m)) {
         const quat<T> s = sqrt(normalize(q));
         const T inf = std::numeric_limits<T>::infinity();
-        return {detail::scale_keep_zero(vector(s), inf), s.w == T(0) ? T(0) : inf};
+        return {detail::scale_keep_zero(vector_part(s), inf), s.w == T(0) ? T(0) : inf};
     }
     if (m > detail::square_range<T>::limit || m < T(1) / detail::square_range<T>::limit) {
         // sqrt(4^-k q) 2^k: an exact rescaling that keeps tiny (denormal) and huge q accurate.
@@ -169,7 +169,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
                                        std::ldexp(q.z, -2 * k), std::ldexp(q.w, -2 * k)});
         return {std::ldexp(s.x, k), std::ldexp(s.y, k), std::ldexp(s.z, k), std::ldexp(s.w, k)};
     }
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T r = length(q);
     if (q.w >= T(0)) {
         // No cancellation in r + w: a = sqrt((r + w) / 2), and the vector part v / (2a).

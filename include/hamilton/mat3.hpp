@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "detail/config.hpp"
+#include "detail/traits.hpp"
 #include "vec3.hpp"
 
 namespace hamilton {
@@ -65,6 +66,12 @@ struct mat3 {
 using mat3f = mat3<float>;
 using mat3d = mat3<double>;
 using mat3l = mat3<long double>;
+
+// A scalar of any arithmetic type scales a mat3 (converted to T inside, explicitly).
+template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
+constexpr mat3<T> operator*(const mat3<T>& m, S s) noexcept { return m * static_cast<T>(s); }
+template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
+constexpr mat3<T> operator*(S s, const mat3<T>& m) noexcept { return static_cast<T>(s) * m; }
 
 /// The matrix with rows r0, r1, r2 (the constructor takes columns).
 template <class T>

@@ -18,6 +18,7 @@
 #include <type_traits>
 
 #include "detail/config.hpp"
+#include "detail/traits.hpp"
 #include "vec3.hpp"
 
 namespace hamilton {
@@ -40,8 +41,10 @@ struct quat {
     constexpr explicit quat(const quat<U>& q) noexcept
         : x(static_cast<T>(q.x)), y(static_cast<T>(q.y)), z(static_cast<T>(q.z)), w(static_cast<T>(q.w)) {}
 
-    /// The real number r as a quaternion.
-    static constexpr quat real(T r) noexcept { return {0, 0, 0, r}; }
+    /// The real number r as a quaternion (a builder, called as quatf::real(2); the real part of a
+    /// quaternion is the free function real_part(q)).
+    template <class S, detail::if_arithmetic<S> = 0>
+    static constexpr quat real(S r) noexcept { return {0, 0, 0, static_cast<T>(r)}; }
     /// The pure quaternion v.x i + v.y j + v.z k.
     static constexpr quat pure(const vec3<T>& v) noexcept { return {v, 0}; }
 
@@ -49,8 +52,10 @@ struct quat {
     constexpr quat& operator-=(const quat& b) noexcept { return *this = *this - b; }
     constexpr quat& operator*=(const quat& b) noexcept { return *this = *this * b; }
     constexpr quat& operator/=(const quat& b) noexcept { return *this = *this / b; }
-    constexpr quat& operator*=(T s) noexcept { return *this = *this * s; }
-    constexpr quat& operator/=(T s) noexcept { return *this = *this / s; }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr quat& operator*=(S s) noexcept { return *this = *this * static_cast<T>(s); }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr quat& operator/=(S s) noexcept { return *this = *this / static_cast<T>(s); }
 
     friend constexpr quat operator+(const quat& a, const quat& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w};
@@ -112,10 +117,10 @@ constexpr quat<T> operator/(S s, const quat<T>& q) noexcept { return quat<T>::re
 
 /// The real part w (the document's a).
 template <class T>
-constexpr T real(const quat<T>& q) noexcept { return q.w; }
+constexpr T real_part(const quat<T>& q) noexcept { return q.w; }
 /// The vector part (x, y, z) (the document's b, c, d).
 template <class T>
-constexpr vec3<T> vector(const quat<T>& q) noexcept { return {q.x, q.y, q.z}; }
+constexpr vec3<T> vector_part(const quat<T>& q) noexcept { return {q.x, q.y, q.z}; }
 
 /// The 4-D dot product p.w q.w + p.x q.x + p.y q.y + p.z q.z (cosine of half the angle between
 /// two unit rotations, up to sign).

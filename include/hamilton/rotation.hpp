@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "detail/config.hpp"
+#include "detail/traits.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -31,21 +32,27 @@ constexpr vec3<T> nan_vec3() noexcept {
 
 /// The rotation by angle_rad about axis (section 12: cos(θ/2) + û sin(θ/2)). Any non-zero axis is
 /// normalized inside; a zero axis gives the identity. NaN in, NaN out (all four components).
-template <class T>
-quat<T> from_axis_angle(const vec3<T>& axis, T angle_rad) noexcept {
-    if (detail::has_nan(axis) || detail::is_nan(angle_rad)) return detail::nan_quat<T>();
+/// angle_rad may be any arithmetic type (converted to T).
+template <class T, class S, detail::if_arithmetic<S> = 0>
+quat<T> from_axis_angle(const vec3<T>& axis, S angle_rad) noexcept {
+    const T theta = static_cast<T>(angle_rad);
+    if (detail::has_nan(axis) || detail::is_nan(theta)) return detail::nan_quat<T>();
     const vec3<T> u = normalize(axis);
     if (u == vec3<T>{}) return {};
-    const T h = angle_rad / T(2);
+    const T h = theta / T(2);
     return {u * std::sin(h), std::cos(h)};
 }
 
-/// q v q^-1 for a unit q, in the fast form t = 2 (u × v), v' = v + w t + u × t (u = vector(q)):
-/// 15 multiplies and 15 adds. For a non-unit q it is v + |q|² (q̂ v q̂^-1 - v), neither the rotation
-/// nor a scaled rotation; use rotate_sandwich() for the document's formula with any non-zero q.
+/// q v q^-1 for a unit q, in the fast form t = 2 (u × v), v' = v + w t + u × t (u = vector_part(q)):
+/// 15 multiplies and 15 adds. The rotate contract (shared by every rotate and rotate_about here and
+/// in batch.hpp): unit_q must be unit (|‖q‖² - 1| <= 64 ε_float for every T, HAMILTON_ASSERT-checked;
+/// NaN passes).
+/// For a non-unit q it would be v + |q|² (q̂ v q̂^-1 - v), neither the rotation nor a scaled
+/// rotation; rotate_sandwich() is the form for any non-zero q.
 /// Finite for every |v| <= max / 4 (the intermediate 2 (u × v) is the first to overflow).
 template <class T>
 constexpr vec3<T> rotate(const quat<T>& unit_q, const vec3<T>& v) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
     const vec3<T> u{unit_q.x, unit_q.y, unit_q.z};
     const vec3<T> t = T(2) * cross(u, v);
     return v + unit_q.w * t + cross(u, t);
@@ -57,12 +64,14 @@ template <class T>
 constexpr vec3<T> rotate_sandwich(const quat<T>& q_any, const vec3<T>& v) noexcept {
     // An exact power-of-two rescaling changes nothing but keeps q^-1 finite for subnormal q.
     const quat<T> q = q_any * detail::square_scale(detail::max_abs(q_any));
-    return vector(q * quat<T>::pure(v) * inverse(q));
+    return vector_part(q * quat<T>::pure(v) * inverse(q));
 }
 
-/// Rotates point about center (section 13): center + rotate(q, point - center). unit_q unit.
+/// Rotates point about center (section 13): center + rotate(unit_q, point - center). The argument
+/// order (q, center, point) is the batch form's rotate_about(q, center, in, out, n) (0.1.0 took
+/// (q, point, center)). unit_q as rotate().
 template <class T>
-constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& point, const vec3<T>& center) noexcept {
+constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& center, const vec3<T>& point) noexcept {
     return center + rotate(unit_q, point - center);
 }
 
@@ -116,7 +125,7 @@ axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
     const quat<T> qs = q * detail::square_scale(detail::max_abs(q));
     // q and -q are the same rotation: use the one with w >= 0, so θ/2 = atan2(s, w) is in [0, π/2].
     const bool flip = qs.w < T(0);
-    const vec3<T> v = flip ? -vector(qs) : vector(qs);
+    const vec3<T> v = flip ? -vector_part(qs) : vector_part(qs);
     const T w = flip ? -qs.w : qs.w;
     const T s = length(v);
     if (s == T(0)) return {};
@@ -275,15 +284,16 @@ quat<T> look_rotation(const vec3<T>& forward, const vec3<T>& up, look_axis axis)
 /// 0.3 ε rad in float, docs/accuracy.md). NaN in, NaN out.
 template <class T>
 T angle_between(const quat<T>& unit_a, const quat<T>& unit_b) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
     const quat<T> b = dot(unit_a, unit_b) < T(0) ? -unit_b : unit_b;
     return T(4) * std::atan2(length(unit_a - b), length(unit_a + b));
 }
 
 /// True when unit a and unit b are the same rotation to within tolerance_rad: angle_between(a, b)
 /// <= tolerance_rad. q and -q compare equal; a NaN component compares unequal to everything.
-template <class T>
-bool same_rotation(const quat<T>& unit_a, const quat<T>& unit_b, T tolerance_rad) noexcept {
-    return angle_between(unit_a, unit_b) <= tolerance_rad;
+template <class T, class S, detail::if_arithmetic<S> = 0>
+bool same_rotation(const quat<T>& unit_a, const quat<T>& unit_b, S tolerance_rad) noexcept {
+    return angle_between(unit_a, unit_b) <= static_cast<T>(tolerance_rad);
 }
 
 /// The two factors of swing_twist().
@@ -305,7 +315,7 @@ swing_twist_parts<T> swing_twist(const quat<T>& q, const vec3<T>& axis) noexcept
     if (detail::has_nan(q) || detail::has_nan(axis)) return {detail::nan_quat<T>(), detail::nan_quat<T>()};
     const vec3<T> a = normalize(axis);
     if (a == vec3<T>{}) return {q, quat<T>{}};
-    const quat<T> twist = try_normalize(quat<T>{dot(vector(q), a) * a, q.w}).value_or(quat<T>{});
+    const quat<T> twist = try_normalize(quat<T>{dot(vector_part(q), a) * a, q.w}).value_or(quat<T>{});
     return {q * conjugate(twist), twist};
 }
 

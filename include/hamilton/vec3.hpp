@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "detail/config.hpp"
+#include "detail/traits.hpp"
 
 namespace hamilton {
 
@@ -25,8 +26,10 @@ struct vec3 {
 
     constexpr vec3& operator+=(const vec3& b) noexcept { return *this = *this + b; }
     constexpr vec3& operator-=(const vec3& b) noexcept { return *this = *this - b; }
-    constexpr vec3& operator*=(T s) noexcept { return *this = *this * s; }
-    constexpr vec3& operator/=(T s) noexcept { return *this = *this / s; }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr vec3& operator*=(S s) noexcept { return *this = *this * static_cast<T>(s); }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr vec3& operator/=(S s) noexcept { return *this = *this / static_cast<T>(s); }
 
     friend constexpr vec3 operator+(const vec3& a, const vec3& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z};
@@ -47,6 +50,15 @@ struct vec3 {
 
 using vec3f = vec3<float>;
 using vec3d = vec3<double>;
+using vec3l = vec3<long double>;
+
+// A scalar of any arithmetic type scales a vec3 (converted to T inside, explicitly): vec3f * 0.5.
+template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
+constexpr vec3<T> operator*(const vec3<T>& v, S s) noexcept { return v * static_cast<T>(s); }
+template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
+constexpr vec3<T> operator*(S s, const vec3<T>& v) noexcept { return static_cast<T>(s) * v; }
+template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
+constexpr vec3<T> operator/(const vec3<T>& v, S s) noexcept { return v / static_cast<T>(s); }
 
 /// a · b.
 template <class T>

@@ -3,7 +3,7 @@
 #pragma once
 
 #define HAMILTON_VERSION_MAJOR 0
-#define HAMILTON_VERSION_MINOR 1
+#define HAMILTON_VERSION_MINOR 2
 #define HAMILTON_VERSION_PATCH 0
 
 namespace hamilton {

@@ -256,7 +256,7 @@ quat<T> rotation_by(rng& g, long double angle) {
     return quat<T>(from_axis_angle(random_axis<T>(g), angle));
 }
 long double tiny_angle(rng& g) { return pow10(uniform(g, -10, -3)); }
-long double near_pi_angle(rng& g) { return detail::pi<long double> - pow10(uniform(g, -10, -3)); }
+long double near_pi_angle(rng& g) { return hamilton::pi<long double> - pow10(uniform(g, -10, -3)); }
 template <class T>
 quat<T> near_negreal_q(rng& g) {
     const vec3<long double> v = random_axis<T>(g) * pow10(uniform(g, -10, -3));
@@ -484,7 +484,7 @@ struct runner {
     void rotations() {
         run("from_axis_angle", "general", [](rng& g) {
             const vec3<T> axis = general_v<T>(g, 1);
-            const T angle = static_cast<T>(uniform(g, -2 * detail::pi<long double>, 2 * detail::pi<long double>));
+            const T angle = static_cast<T>(uniform(g, -2 * hamilton::pi<long double>, 2 * hamilton::pi<long double>));
             return err(from_axis_angle(axis, angle), from_axis_angle(widen<R>(axis), R(angle)));
         });
         run("from_axis_angle", "tiny angle", [](rng& g) {
@@ -522,7 +522,7 @@ struct runner {
             const quat<T> q = unit_q<T>(g);
             const vec3<T> p = random_vec<T>(g), c = random_vec<T>(g);
             const rv<R> d = widen<R>(p) - widen<R>(c);
-            return err(rotate_about(q, p, c), widen<R>(c) + rotate(widen<R>(q), d),
+            return err(rotate_about(q, c, p), widen<R>(c) + rotate(widen<R>(q), d),
                        length(widen<R>(c)) + length(d));
         });
         over("to_mat3", {{"unit", gen_unit}, {"general", gen_general}, {"tiny angle", gen_tiny}, {"near pi", gen_near_pi}},
@@ -709,13 +709,13 @@ struct runner {
             return intrinsic ? q0 * (q1 * q2) : q2 * (q1 * q0);
         };
         auto random_angles = [](rng& g) {
-            const long double p = detail::pi<long double>;
+            const long double p = hamilton::pi<long double>;
             return euler_angles<T>{static_cast<T>(uniform(g, -p, p)), static_cast<T>(uniform(g, -p, p)),
                                    static_cast<T>(uniform(g, -p, p))};
         };
         // Near gimbal lock: the middle angle 10^u (u in [-10, -3]) rad from its lock value.
         auto gimbal_angles = [](rng& g, int order) {
-            const long double p = detail::pi<long double>;
+            const long double p = hamilton::pi<long double>;
             const long double d = pow10(uniform(g, -10, -3));
             const bool proper = order >= 6;
             const long double lock = proper ? (g() & 1 ? 0 : p) : (g() & 1 ? p / 2 : -p / 2);

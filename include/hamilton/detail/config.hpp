@@ -5,6 +5,8 @@
 #include <limits>
 #include <type_traits>
 
+#include "../constants.hpp"
+
 // Preconditions are checked by HAMILTON_ASSERT, which defaults to assert() and may be redefined
 // (before the first hamilton include) to a project's own handler or to nothing.
 #ifndef HAMILTON_ASSERT
@@ -35,9 +37,9 @@ template <class T>
 constexpr T quiet_nan() noexcept {
     return std::numeric_limits<T>::quiet_NaN();
 }
-/// π to the precision of T.
+// The public hamilton::pi<T> (constants.hpp), under the name the internals use.
 template <class T>
-inline constexpr T pi = static_cast<T>(3.141592653589793238462643383279502884L);
+inline constexpr T pi = hamilton::pi<T>;
 
 // 2^e, exact, for |e| within the type's exponent range.
 template <class T>

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+// The API seams of issue 9, each a compile-time check that failed before 0.2.0: scalar parameters
+// take no part in deducing T, vector_part/real_part do not collide with std::vector under two
+// using-directives, rotate_about takes (q, center, point), and every alias family is complete.
+#include <hamilton/hamilton.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <type_traits>
+#include <vector>
+
+using namespace std;       // deliberately both: vector<int> below must still name std::vector
+using namespace hamilton;
+
+namespace {
+// True when from_axis_angle(vec3f, S) and slerp(quatf, quatf, S) compile (0.1.0: only S = float).
+template <class S, class = void>
+struct takes_scalar : false_type {};
+template <class S>
+struct takes_scalar<S, void_t<decltype(from_axis_angle(vec3f{}, declval<S>())),
+                              decltype(slerp(quatf{}, quatf{}, declval<S>()))>> : true_type {};
+}  // namespace
+
+
+TEST_CASE("scalar parameters of any arithmetic type are converted to T, not deduced", "[api]") {
+    const quatf a{}, b = from_axis_angle(vec3f{0, 0, 1}, 1.0);  // double angle with a float axis
+    const vec3f axis{0, 1, 0};
+    CHECK(from_axis_angle(axis, 1) == from_axis_angle(axis, 1.0f));
+    CHECK(slerp(a, b, 0.5) == slerp(a, b, 0.5f));
+    CHECK(slerp_no_flip(a, b, 1) == slerp_no_flip(a, b, 1.0f));
+    CHECK(nlerp(a, b, 0.25) == nlerp(a, b, 0.25f));
+    CHECK(nlerp_no_flip(a, b, 0.25L) == nlerp_no_flip(a, b, 0.25f));
+    CHECK(squad(a, b, a, b, 0.5) == squad(a, b, a, b, 0.5f));
+    CHECK(pow(b, 0.5) == pow(b, 0.5f));
+    CHECK(same_rotation(a, a, 0));
+    CHECK(integrate_world_angular_velocity(a, axis, 0.5) == integrate_world_angular_velocity(a, axis, 0.5f));
+    CHECK(integrate_local_angular_velocity(a, axis, 1) == integrate_local_angular_velocity(a, axis, 1.0f));
+    CHECK(axis * 2.0 == axis * 2.0f);
+    CHECK(0.5 * axis == 0.5f * axis);
+    CHECK(axis / 2 == axis / 2.0f);
+    CHECK(mat3f{} * 2.0 == mat3f{} * 2.0f);
+    quatf q = b;
+    q *= 2.0;
+    q /= 2;
+    CHECK(q == b);
+    vec3f v = axis;
+    v *= 3.0;
+    v /= 3;
+    CHECK(v == axis);
+    CHECK(quatf::real(2.0) == quatf{0, 0, 0, 2});
+    // A quaternion or vector is not a scalar: these stay rejected.
+    STATIC_REQUIRE(takes_scalar<double>::value && takes_scalar<int>::value && takes_scalar<long double>::value);
+    STATIC_REQUIRE(!takes_scalar<quatf>::value && !takes_scalar<vec3f>::value);
+}
+
+TEST_CASE("vector_part and real_part under using namespace std and hamilton", "[api]") {
+    vector<int> numbers{1, 2, 3};  // 0.1.0's hamilton::vector(q) made this ambiguous
+    const quatd q{1, 2, 3, 4};
+    CHECK(numbers.size() == 3);
+    CHECK(vector_part(q) == vec3d{1, 2, 3});
+    CHECK(real_part(q) == 4);
+}
+
+TEST_CASE("rotate_about takes (q, center, point), as the batch form does", "[api][rotation]") {
+    const quatd half_z{0, 0, 1, 0};
+    const vec3d center{1, 1, 0}, point{2, 1, 5};
+    CHECK(rotate_about(half_z, center, point) == vec3d{0, 1, 5});
+    vec3d out{};
+    rotate_about(half_z, center, &point, &out, 1);
+    CHECK(out == rotate_about(half_z, center, point));
+}
+
+TEST_CASE("every alias family is complete: f, d, l", "[api]") {
+    STATIC_REQUIRE(is_same_v<quatl, quat<long double>>);
+    STATIC_REQUIRE(is_same_v<vec3l, vec3<long double>>);
+    STATIC_REQUIRE(is_same_v<mat3l, mat3<long double>>);
+    STATIC_REQUIRE(is_same_v<mat4l, mat4<long double>>);
+    STATIC_REQUIRE(is_same_v<quatf, quat<float>> && is_same_v<quatd, quat<double>>);
+    STATIC_REQUIRE(is_same_v<vec3f, vec3<float>> && is_same_v<vec3d, vec3<double>>);
+    STATIC_REQUIRE(is_same_v<mat3f, mat3<float>> && is_same_v<mat3d, mat3<double>>);
+    STATIC_REQUIRE(is_same_v<mat4f, mat4<float>> && is_same_v<mat4d, mat4<double>>);
+}
