@@ -15,7 +15,7 @@ using namespace hamilton;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = radians(1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr int keys = 5, segments = keys - 1;  // the last key equals the first: a seamless loop
 constexpr double seconds_per_segment = 2;

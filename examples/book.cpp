@@ -13,7 +13,6 @@ using namespace hamilton;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 
 // Global axes as in the document: x toward you, y to your right, z up (right-handed).
 enum dir { toward_you, away, right, left, up, down, none };
@@ -87,7 +86,7 @@ run turn(const turn_order& o, const int sign[3]) {
     quatd q{};
     for (int n = 0; n < 3; ++n) {
         const vec3d axis{double(o.axis[n] == 0), double(o.axis[n] == 1), double(o.axis[n] == 2)};
-        q = from_axis_angle(axis, sign[n] * pi / 2) * q;  // the new turn acts after the earlier ones
+        q = from_axis_angle(axis, sign[n] * pi<double> / 2) * q;  // the new turn acts after the earlier ones
         r.after[n] = state(q);
     }
     return r;

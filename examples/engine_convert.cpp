@@ -15,7 +15,7 @@ namespace cs = hamilton::coordinate_systems;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = radians(1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 double distance(const vec3d& a, const vec3d& b) { return length(a - b); }

@@ -12,7 +12,7 @@ using namespace hamilton;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = radians(1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 const char* const order_name[12] = {"xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
                                     "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"};

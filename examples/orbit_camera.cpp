@@ -17,7 +17,6 @@ using namespace hamilton;
 
 namespace {
 
-constexpr float pi = hamilton::pi<float>;
 constexpr float deg = radians(1.0f);
 constexpr float eps = std::numeric_limits<float>::epsilon();
 
@@ -47,8 +46,8 @@ struct orbit_camera {
 /// The yaw and pitch input of frame n, in radians: a stick swept slowly in circles, with pitch
 /// mostly up, so the camera keeps looping over the target.
 void input(long n, float& yaw, float& pitch) {
-    yaw = 0.8f * deg * std::sin(2 * pi * float(n % 3000) / 3000);
-    pitch = (0.35f + 0.3f * std::sin(2 * pi * float(n % 7000) / 7000)) * deg;
+    yaw = 0.8f * deg * std::sin(2 * pi<float> * float(n % 3000) / 3000);
+    pitch = (0.35f + 0.3f * std::sin(2 * pi<float> * float(n % 7000) / 7000)) * deg;
 }
 
 float unit_error(const quatf& q) { return std::fabs(length(q) - 1); }

@@ -14,7 +14,7 @@ using namespace hamilton;
 namespace {
 
 constexpr int roots = 64;  // a(0) .. a(63): beyond 2^-63 a digit changes nothing even in long double
-constexpr long double pi_l = 3.141592653589793238462643383279502884L;
+constexpr long double pi_l = pi<long double>;
 
 /// The table a(n) = sqrt(a(n-1)), a(0) = the unit quaternion along coordinate axis `axis`.
 template <class T>
@@ -79,7 +79,7 @@ int main() {
                 "  +-(sqrt2/2 + sqrt2/2 i), and a1 is the one with positive real part)\n\n");
 
     // One angle worked by hand: 100° = 180° * 0.100011100011...b, so a1 a5 a6 a7 a11 a12 a13 ...
-    const double angle = 100 * 3.14159265358979323846 / 180;
+    const double angle = radians(100.0);
     std::printf("100 degrees: 100/180 = 0.");
     long double t = 100.0L / 180 * 2;
     for (int n = 1; n <= 16; ++n, t *= 2) {

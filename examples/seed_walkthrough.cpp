@@ -52,8 +52,7 @@ std::string str(const vec3d& v) {
     return buf;
 }
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180;
+constexpr double deg = radians(1.0);
 
 }  // namespace
 
