@@ -107,3 +107,18 @@ TEMPLATE_TEST_CASE("with assertions off, batch rotate of a non-unit q rotates by
     for (const auto& p : out) all_nan = all_nan && std::isnan(p.x) && std::isnan(p.y) && std::isnan(p.z);
     CHECK(all_nan);
 }
+
+TEMPLATE_TEST_CASE("with assertions off, rotate with a non-unit q is v + |q|² (R v - v), not a rotation",
+                   "[preconditions][rotation]", HAMILTON_REAL_TYPES) {
+    using T = TestType;
+    rng g(131);
+    for (int n = 0; n < 500; ++n) {
+        const quat<T> q = random_general<T>(g, 6);
+        const vec3<T> v = random_vec3<T>(g);
+        const vec3<long double> want = rotate(normalize(ref(q)), ref(v));
+        const long double n2 = length_squared(ref(q));
+        vec3<long double> fast;
+        assert_failures_in([&] { fast = rotate(ref(q), ref(v)); });
+        CHECK(error_ulps(fast, ref(v) + (want - ref(v)) * n2) <= ulps::division);
+    }
+}

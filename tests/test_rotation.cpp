@@ -214,10 +214,7 @@ TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q; rotate needs a unit q"
         const vec3<T> v = random_vec3<T>(g);
         const vec3<long double> want = rotate(normalize(ref(q)), ref(v));
         CHECK(error_ulps(rotate_sandwich(q, v), want) <= ulps::division);
-        // The fast form with a non-unit q is v + |q|² (R v - v): not a rotation, not a scaled one.
-        const long double n2 = length_squared(ref(q));
-        const vec3<long double> fast = rotate(ref(q), ref(v));
-        CHECK(error_ulps(fast, ref(v) + (want - ref(v)) * n2) <= ulps::division);
+        // rotate() with a non-unit q (a precondition violation): tests/test_preconditions.cpp.
     }
     CHECK(std::isnan(rotate_sandwich(quat<T>{0, 0, 0, 0}, vx<T>()).x));
 }
