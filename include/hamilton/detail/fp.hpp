@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "../config.hpp"
+#include "../constants.hpp"
 
 namespace hamilton::detail {
 
@@ -30,9 +31,9 @@ template <class T>
 constexpr T quiet_nan() noexcept {
     return std::numeric_limits<T>::quiet_NaN();
 }
-/// π to the precision of T.
+// The public hamilton::pi<T> (constants.hpp), under the name the internals use.
 template <class T>
-inline constexpr T pi = static_cast<T>(3.141592653589793238462643383279502884L);
+inline constexpr T pi = hamilton::pi<T>;
 
 // 2^e, exact, for |e| within the type's exponent range.
 template <class T>
