@@ -32,3 +32,9 @@ TEST_CASE("section 8's worked product and the inverse formula are constexpr", "[
     STATIC_REQUIRE(right_divide(1_j, 1 + 1_i) == 0.5 * (1_j + 1_k));
     STATIC_REQUIRE(1_j / (1 + 1_i) == right_divide(1_j, 1 + 1_i));
 }
+
+TEST_CASE("from_wxyz is constexpr and puts w first", "[constexpr][quat]") {
+    STATIC_REQUIRE(from_wxyz(1.0, 0, 0, 0) == quatd{});
+    STATIC_REQUIRE(from_wxyz(4.0, 1, 2, 3) == 4 + 1_i + 2_j + 3_k);
+    STATIC_REQUIRE(from_wxyz(1.0f, 2, 3, 4) == quatf{2, 3, 4, 1});
+}

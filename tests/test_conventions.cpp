@@ -32,6 +32,9 @@ TEMPLATE_TEST_CASE("convention 1: storage and construction order is x, y, z, w; 
     CHECK(raw[2] == T(3));
     CHECK(raw[3] == T(4));
     STATIC_REQUIRE(quat<T>{} == quat<T>{0, 0, 0, 1});
+    // The only w-first spelling is the named one: from_wxyz(w, x, y, z).
+    STATIC_REQUIRE(from_wxyz<T>(4, 1, 2, 3) == q);
+    STATIC_REQUIRE(from_wxyz<T>(1, 0, 0, 0) == quat<T>{});
 }
 
 TEMPLATE_TEST_CASE("convention 2: a * b applies b first, then a (p -> q p q^-1)", "[conventions][quat][rotation]",

@@ -192,6 +192,10 @@ table<T> quat_table() {
     t.that("nan_w == nan_w", nan_w, "false", !(nan_w == nan_w));
     t.that("nan_w != nan_w", nan_w, "true", nan_w != nan_w);
     t.is("conjugate(-zero)", conjugate(nzero), Q{0, 0, 0, H::nz}, true);
+    // from_wxyz places each component, NaN, infinity and -0 included, in its named field.
+    t.is("from_wxyz(nan, 0, 0, 0)", from_wxyz(H::nan, T(0), T(0), T(0)), nan_w);
+    t.is("from_wxyz(0, inf, 0, 0)", from_wxyz(T(0), H::inf, T(0), T(0)), inf_x);
+    t.is("from_wxyz(-0, -0, -0, -0)", from_wxyz(H::nz, H::nz, H::nz, H::nz), nzero, true);
 
     // length: no overflow or underflow anywhere in range; +inf for infinite, NaN for NaN.
     t.is("length(zero)", length(zero), T(0));

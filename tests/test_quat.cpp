@@ -81,6 +81,31 @@ TEMPLATE_TEST_CASE("construction: brace order is storage order, default is the i
     CHECK(quatd(quatf{0.1f, 0, 0, 0}).x == static_cast<double>(0.1f));
 }
 
+TEMPLATE_TEST_CASE("from_wxyz takes w first, like GLM's constructor, and stores x y z w", "[quat][glm]",
+                   HAMILTON_REAL_TYPES) {
+    using T = TestType;
+    using G = glm::qua<T, glm::defaultp>;
+    // The literal port of glm::quat(1, 0, 0, 0) is the identity through from_wxyz, i through braces.
+    CHECK(from_wxyz<T>(1, 0, 0, 0) == quat<T>{});
+    CHECK(from_glm(G(T(1), T(0), T(0), T(0))) == from_wxyz<T>(1, 0, 0, 0));
+    CHECK(quat<T>{1, 0, 0, 0} == quat<T>(1_i));
+    // Every component lands in its named field: compared with GLM's w-first constructor, field by field.
+    rng g(13);
+    for (int n = 0; n < 100; ++n) {
+        const quat<T> r = random_quat<T>(g);
+        const quat<T> q = from_wxyz(r.w, r.x, r.y, r.z);
+        const G h(r.w, r.x, r.y, r.z);
+        CHECK(q == r);
+        CHECK(q.x == h.x);
+        CHECK(q.y == h.y);
+        CHECK(q.z == h.z);
+        CHECK(q.w == h.w);
+    }
+    // T is deduced from w alone; the other arguments convert.
+    STATIC_REQUIRE(std::is_same_v<decltype(from_wxyz(T(1), 0, 0, 0)), quat<T>>);
+    STATIC_REQUIRE(noexcept(from_wxyz(T(1), T(2), T(3), T(4))));
+}
+
 TEMPLATE_TEST_CASE("== is exact: -0 == 0, NaN != NaN, q != -q", "[quat]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;

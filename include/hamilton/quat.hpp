@@ -254,4 +254,13 @@ constexpr quat<double> operator""_k(long double v) noexcept { return {0, 0, stat
 constexpr quat<double> operator""_k(unsigned long long v) noexcept { return {0, 0, static_cast<double>(v), 0}; }
 }  // namespace literals
 
+/// The quaternion w + xi + yj + zk from its components in w-first order (GLM's and Eigen's
+/// constructor order), for ports: from_wxyz(1.0f, 0, 0, 0) is the identity, while quatf{1, 0, 0, 0}
+/// is i. T is deduced from w alone; the result is stored x, y, z, w as always.
+template <class T>
+constexpr quat<T> from_wxyz(T w, typename quat<T>::value_type x, typename quat<T>::value_type y,
+                            typename quat<T>::value_type z) noexcept {
+    return {x, y, z, w};
+}
+
 }  // namespace hamilton

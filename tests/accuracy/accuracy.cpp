@@ -53,6 +53,7 @@ constexpr bound_row bounds[] = {
     {"a + b",                                   "general",             0.5, 0.5, 0.5},
     {"a * s",                                   "general",             0.5, 0.5, 0.5},
     {"a / s",                                   "general",             0.5, 0.5, 0.5},
+    {"from_wxyz",                               "general",             0, 0, 0},
     {"a * b",                                   "unit",                1.5, 1.5, 1.5},
     {"a * b",                                   "general",             2, 2, 2},
     {"a / b",                                   "general",             3, 3, 3},
@@ -381,6 +382,16 @@ struct runner {
             T s;
             do s = general_q<T>(g, 2).w; while (s == T(0));
             return err(a / s, widen<R>(a) * (R(1) / R(s)), length(widen<R>(a)) / r_abs(R(s)));
+        });
+        // from_wxyz only places components: exact, against the reference built field by field.
+        run("from_wxyz", "general", [](rng& g) {
+            const quat<T> a = general_q<T>(g, 2);
+            rq<R> want;
+            want.x = R(a.x);
+            want.y = R(a.y);
+            want.z = R(a.z);
+            want.w = R(a.w);
+            return err(from_wxyz(a.w, a.x, a.y, a.z), want);
         });
         run("a * b", "unit", [](rng& g) {
             const quat<T> a = unit_q<T>(g), b = unit_q<T>(g);
