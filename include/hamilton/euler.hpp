@@ -32,23 +32,33 @@ enum class euler_frame { extrinsic, intrinsic };
 /// a2 the third.
 template <class T>
 struct euler_angles {
+    /// The three angles, in sequence order.
+    /// @{
     T a0{0}, a1{0}, a2{0};
+    /// @}
+    /// Exact comparison of the three angles.
+    /// @{
     friend constexpr bool operator==(const euler_angles& p, const euler_angles& q) noexcept {
         return p.a0 == q.a0 && p.a1 == q.a1 && p.a2 == q.a2;
     }
     friend constexpr bool operator!=(const euler_angles& p, const euler_angles& q) noexcept { return !(p == q); }
+    /// @}
 };
 
 /// What to_euler returns: the angles, and whether the middle angle was at gimbal lock.
 template <class T>
 struct euler_result {
+    /// The angles.
     euler_angles<T> angles;
+    /// True when the middle angle was at gimbal lock (the first and third axes aligned).
     bool gimbal_lock{false};
 };
 
 /// An order and a frame, so a named convention is one value.
 struct euler_convention {
+    /// The axis sequence.
     euler_order order;
+    /// Intrinsic (rotating axes) or extrinsic (fixed axes).
     euler_frame frame;
 };
 
@@ -289,7 +299,10 @@ inline constexpr euler_convention unity_zxy{euler_order::zxy, euler_frame::extri
 /// newest x (intrinsic z-y'-x'').
 template <class T>
 struct yaw_pitch_roll {
+    /// The three angles, in radians.
+    /// @{
     T yaw{0}, pitch{0}, roll{0};
+    /// @}
 };
 
 /// qz(yaw) qy(pitch) qx(roll).
@@ -346,7 +359,10 @@ vec3<T> to_unity_euler_deg(const quat<T>& q) noexcept {
 /// constructor order (Pitch, Yaw, Roll).
 template <class T>
 struct unreal_rotator {
+    /// The three angles, in degrees.
+    /// @{
     T pitch{0}, yaw{0}, roll{0};
+    /// @}
 };
 
 /// FRotator::Quaternion(): qz(yaw) qy(-pitch) qx(-roll) in Unreal's axes with the same numbers

@@ -45,25 +45,37 @@ enum class handedness : unsigned char { left, right };
 /// A coordinate system: the signed world axes that point right, up and forward (see the top of
 /// frames.hpp for what forward means). Valid when the three lie on different world axes.
 struct coordinate_system {
+    /// The world axis that points right.
     signed_axis right;
+    /// The world axis that points up.
     signed_axis up;
+    /// The world axis that points forward.
     signed_axis forward;
 
+    /// Equal when all three axes are.
+    /// @{
     friend constexpr bool operator==(const coordinate_system& a, const coordinate_system& b) noexcept {
         return a.right == b.right && a.up == b.up && a.forward == b.forward;
     }
     friend constexpr bool operator!=(const coordinate_system& a, const coordinate_system& b) noexcept {
         return !(a == b);
     }
+    /// @}
 };
 
 /// The named systems (see the top of frames.hpp for the sources).
 namespace coordinate_systems {
+/// Unity: right +x, up +y, forward +z (left-handed).
 inline constexpr coordinate_system unity{signed_axis::pos_x, signed_axis::pos_y, signed_axis::pos_z};
+/// Unreal Engine: right +y, up +z, forward +x (left-handed).
 inline constexpr coordinate_system unreal{signed_axis::pos_y, signed_axis::pos_z, signed_axis::pos_x};
+/// Blender: right -x, up +z, forward -y (right-handed).
 inline constexpr coordinate_system blender{signed_axis::neg_x, signed_axis::pos_z, signed_axis::neg_y};
+/// glTF: right -x, up +y, forward +z (right-handed).
 inline constexpr coordinate_system gltf{signed_axis::neg_x, signed_axis::pos_y, signed_axis::pos_z};
+/// OpenGL view space: right +x, up +y, forward -z (right-handed).
 inline constexpr coordinate_system opengl{signed_axis::pos_x, signed_axis::pos_y, signed_axis::neg_z};
+/// Direct3D: right +x, up +y, forward +z (left-handed).
 inline constexpr coordinate_system directx{signed_axis::pos_x, signed_axis::pos_y, signed_axis::pos_z};
 }  // namespace coordinate_systems
 

@@ -98,8 +98,11 @@ constexpr std::string_view describe(parse_errc e) noexcept {
 /// The result of from_chars: on success ec == ok and ptr == last; on failure ptr points at the
 /// problem (last if the text ended too early).
 struct from_chars_result {
+    /// One past the parsed text on success; the problem's position on failure.
     const char* ptr;
+    /// parse_errc::ok, or what went wrong.
     parse_errc ec;
+    /// True on success (ec == ok).
     constexpr explicit operator bool() const noexcept { return ec == parse_errc::ok; }
 };
 
@@ -107,9 +110,13 @@ struct from_chars_result {
 /// the text on failure, its size on success.
 template <class T>
 struct parse_result {
+    /// The parsed quaternion, engaged iff ec == ok.
     std::optional<quat<T>> value;
+    /// parse_errc::ok, or what went wrong.
     parse_errc ec;
+    /// The problem's offset on failure; the text's size on success.
     std::size_t offset;
+    /// True on success (ec == ok).
     constexpr explicit operator bool() const noexcept { return ec == parse_errc::ok; }
 };
 

@@ -10,9 +10,11 @@
 
 namespace hamilton {
 
+/// A 3×3 matrix of T, column-major (the layout of glm::mat3 and GLSL); a default mat3 is the identity.
 template <class T>
 struct mat3 {
     static_assert(detail::is_real_v<T>, "hamilton::mat3<T> needs T = float, double or long double");
+    /// The element type.
     using value_type = T;
 
     /// Column-major: data[col * 3 + row]. Same layout as glm::mat3 and a GLSL mat3 upload.
@@ -27,13 +29,19 @@ struct mat3 {
     constexpr explicit mat3(const mat3<U>& m) noexcept
         : mat3(vec3<T>(m.column(0)), vec3<T>(m.column(1)), vec3<T>(m.column(2))) {}
 
+    /// The element at (row, col), both in [0, 3).
+    /// @{
     constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data[col * 3 + row]; }
     constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * 3 + row]; }
+    /// @}
+    /// Column col, in [0, 3).
     constexpr vec3<T> column(std::size_t col) const noexcept {
         return {data[col * 3], data[col * 3 + 1], data[col * 3 + 2]};
     }
+    /// Row r, in [0, 3).
     constexpr vec3<T> row(std::size_t r) const noexcept { return {data[r], data[3 + r], data[6 + r]}; }
 
+    /// The matrix-vector product m v.
     friend constexpr vec3<T> operator*(const mat3& m, const vec3<T>& v) noexcept {
         return {m.data[0] * v.x + m.data[3] * v.y + m.data[6] * v.z,
                 m.data[1] * v.x + m.data[4] * v.y + m.data[7] * v.z,
@@ -44,6 +52,7 @@ struct mat3 {
         return {a * b.column(0), a * b.column(1), a * b.column(2)};
     }
     /// Element-wise sum, difference and scaling (for building and perturbing matrices).
+    /// @{
     friend constexpr mat3 operator+(const mat3& a, const mat3& b) noexcept {
         return {a.column(0) + b.column(0), a.column(1) + b.column(1), a.column(2) + b.column(2)};
     }
@@ -54,17 +63,24 @@ struct mat3 {
         return {m.column(0) * s, m.column(1) * s, m.column(2) * s};
     }
     friend constexpr mat3 operator*(T s, const mat3& m) noexcept { return m * s; }
+    /// @}
+    /// Exact comparison of every element (NaN != NaN).
+    /// @{
     friend constexpr bool operator==(const mat3& a, const mat3& b) noexcept {
         for (std::size_t i = 0; i < 9; ++i)
             if (a.data[i] != b.data[i]) return false;
         return true;
     }
     friend constexpr bool operator!=(const mat3& a, const mat3& b) noexcept { return !(a == b); }
+    /// @}
 };
 
+/// mat3 of float, double and long double.
+/// @{
 using mat3f = mat3<float>;
 using mat3d = mat3<double>;
 using mat3l = mat3<long double>;
+/// @}
 
 /// The matrix with rows r0, r1, r2 (the constructor takes columns).
 template <class T>

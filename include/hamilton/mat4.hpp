@@ -11,9 +11,11 @@
 
 namespace hamilton {
 
+/// A 4×4 matrix of T, column-major (the layout of glm::mat4 and GLSL); a default mat4 is the identity.
 template <class T>
 struct mat4 {
     static_assert(detail::is_real_v<T>, "hamilton::mat4<T> needs T = float, double or long double");
+    /// The element type.
     using value_type = T;
 
     /// Column-major: data[col * 4 + row]. Same layout as glm::mat4 and a GLSL mat4 upload.
@@ -31,8 +33,11 @@ struct mat4 {
         for (std::size_t i = 0; i < 16; ++i) data[i] = static_cast<T>(m.data[i]);
     }
 
+    /// The element at (row, col), both in [0, 4).
+    /// @{
     constexpr T& operator()(std::size_t row, std::size_t col) noexcept { return data[col * 4 + row]; }
     constexpr const T& operator()(std::size_t row, std::size_t col) const noexcept { return data[col * 4 + row]; }
+    /// @}
 
     /// The upper-left 3×3 block.
     constexpr mat3<T> linear() const noexcept {
@@ -42,6 +47,7 @@ struct mat4 {
     /// The translation column.
     constexpr vec3<T> translation() const noexcept { return {data[12], data[13], data[14]}; }
 
+    /// The matrix product: (a * b) * v == a * (b * v).
     friend constexpr mat4 operator*(const mat4& a, const mat4& b) noexcept {
         mat4 r;
         for (std::size_t c = 0; c < 4; ++c)
@@ -52,17 +58,23 @@ struct mat4 {
             }
         return r;
     }
+    /// Exact comparison of every element (NaN != NaN).
+    /// @{
     friend constexpr bool operator==(const mat4& a, const mat4& b) noexcept {
         for (std::size_t i = 0; i < 16; ++i)
             if (a.data[i] != b.data[i]) return false;
         return true;
     }
     friend constexpr bool operator!=(const mat4& a, const mat4& b) noexcept { return !(a == b); }
+    /// @}
 };
 
+/// mat4 of float, double and long double.
+/// @{
 using mat4f = mat4<float>;
 using mat4d = mat4<double>;
 using mat4l = mat4<long double>;
+/// @}
 
 /// The point p (w = 1) transformed by m, assuming an affine m (bottom row 0 0 0 1).
 template <class T>

@@ -22,12 +22,17 @@
 
 namespace hamilton {
 
+/// The quaternion w + xi + yj + zk over T (float, double or long double), stored x, y, z, w.
 template <class T>
 struct quat {
     static_assert(detail::is_real_v<T>, "hamilton::quat<T> needs T = float, double or long double");
+    /// The component type.
     using value_type = T;
 
+    /// The components in storage order; w is the real part.
+    /// @{
     T x{0}, y{0}, z{0}, w{1};
+    /// @}
 
     /// The identity, 1 + 0i + 0j + 0k.
     constexpr quat() noexcept = default;
@@ -45,13 +50,18 @@ struct quat {
     /// The pure quaternion v.x i + v.y j + v.z k.
     static constexpr quat pure(const vec3<T>& v) noexcept { return {v, 0}; }
 
+    /// Compound assignment: *this = *this op operand.
+    /// @{
     constexpr quat& operator+=(const quat& b) noexcept { return *this = *this + b; }
     constexpr quat& operator-=(const quat& b) noexcept { return *this = *this - b; }
     constexpr quat& operator*=(const quat& b) noexcept { return *this = *this * b; }
     constexpr quat& operator/=(const quat& b) noexcept { return *this = *this / b; }
     constexpr quat& operator*=(T s) noexcept { return *this = *this * s; }
     constexpr quat& operator/=(T s) noexcept { return *this = *this / s; }
+    /// @}
 
+    /// Component-wise sum, difference, unary plus and negation.
+    /// @{
     friend constexpr quat operator+(const quat& a, const quat& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w};
     }
@@ -60,6 +70,7 @@ struct quat {
     }
     friend constexpr quat operator+(const quat& a) noexcept { return a; }
     friend constexpr quat operator-(const quat& a) noexcept { return {-a.x, -a.y, -a.z, -a.w}; }
+    /// @}
 
     /// The Hamilton product (section 7's formula with a = w, b = x, c = y, d = z).
     friend constexpr quat operator*(const quat& p, const quat& q) noexcept {
@@ -68,8 +79,11 @@ struct quat {
                 p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x,
                 p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z};
     }
+    /// Scaling by a scalar s.
+    /// @{
     friend constexpr quat operator*(const quat& q, T s) noexcept { return {q.x * s, q.y * s, q.z * s, q.w * s}; }
     friend constexpr quat operator*(T s, const quat& q) noexcept { return {s * q.x, s * q.y, s * q.z, s * q.w}; }
+    /// @}
     /// q / s; division by a zero scalar gives a NaN quaternion, like division by a zero quaternion.
     friend constexpr quat operator/(const quat& q, T s) noexcept {
         if (s == T(0)) return {detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>()};
@@ -79,12 +93,16 @@ struct quat {
     friend constexpr bool operator==(const quat& a, const quat& b) noexcept {
         return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
     }
+    /// !(a == b).
     friend constexpr bool operator!=(const quat& a, const quat& b) noexcept { return !(a == b); }
 };
 
+/// quat of float, double and long double.
+/// @{
 using quatf = quat<float>;
 using quatd = quat<double>;
 using quatl = quat<long double>;
+/// @}
 
 // Scalars of any arithmetic type mix with quaternions on either side of + - * /, so the document's
 // expressions compile as written: 1 - 1_i + 2_j. The scalar is converted to T.
@@ -92,6 +110,9 @@ namespace detail {
 template <class S>
 using if_scalar = std::enable_if_t<std::is_arithmetic_v<S>, int>;
 }
+/// q + s, s + q, q - s, s - q, q * s, s * q and q / s for a scalar s of any arithmetic type
+/// (converted to T first); s acts as the real quaternion s.
+/// @{
 template <class T, class S, detail::if_scalar<S> = 0>
 constexpr quat<T> operator+(const quat<T>& q, S s) noexcept { return {q.x, q.y, q.z, q.w + static_cast<T>(s)}; }
 template <class T, class S, detail::if_scalar<S> = 0>
@@ -106,6 +127,7 @@ template <class T, class S, detail::if_scalar<S> = 0, std::enable_if_t<!std::is_
 constexpr quat<T> operator*(S s, const quat<T>& q) noexcept { return static_cast<T>(s) * q; }
 template <class T, class S, detail::if_scalar<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
 constexpr quat<T> operator/(const quat<T>& q, S s) noexcept { return q / static_cast<T>(s); }
+/// @}
 /// s q^-1.
 template <class T, class S, detail::if_scalar<S> = 0>
 constexpr quat<T> operator/(S s, const quat<T>& q) noexcept { return quat<T>::real(static_cast<T>(s)) / q; }
@@ -246,12 +268,15 @@ constexpr quat<T> operator/(const quat<T>& a, const quat<T>& b) noexcept { retur
 
 namespace literals {
 // The document's notation: 1 - 1_i + 2_j is the quatd 1 - i + 2j. quatf(...) converts to float.
+/// v i, v j and v k as quatd: 2_j is the quatd 0 + 0i + 2j + 0k.
+/// @{
 constexpr quat<double> operator""_i(long double v) noexcept { return {static_cast<double>(v), 0, 0, 0}; }
 constexpr quat<double> operator""_i(unsigned long long v) noexcept { return {static_cast<double>(v), 0, 0, 0}; }
 constexpr quat<double> operator""_j(long double v) noexcept { return {0, static_cast<double>(v), 0, 0}; }
 constexpr quat<double> operator""_j(unsigned long long v) noexcept { return {0, static_cast<double>(v), 0, 0}; }
 constexpr quat<double> operator""_k(long double v) noexcept { return {0, 0, static_cast<double>(v), 0}; }
 constexpr quat<double> operator""_k(unsigned long long v) noexcept { return {0, 0, static_cast<double>(v), 0}; }
+/// @}
 }  // namespace literals
 
 /// The quaternion w + xi + yj + zk from its components in w-first order (GLM's and Eigen's

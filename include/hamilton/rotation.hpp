@@ -101,7 +101,9 @@ constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noe
 /// The rotation by `angle` radians about the unit vector `axis`; what to_axis_angle() returns.
 template <class T>
 struct axis_angle {
+    /// The unit rotation axis.
     vec3<T> axis{T(1), T(0), T(0)};
+    /// The angle in radians.
     T angle{0};
 };
 

@@ -9,25 +9,36 @@
 
 namespace hamilton {
 
+/// A 3-D vector of T (float, double or long double), stored x, y, z.
 template <class T>
 struct vec3 {
     static_assert(detail::is_real_v<T>, "hamilton::vec3<T> needs T = float, double or long double");
+    /// The component type.
     using value_type = T;
 
+    /// The components; a default vec3 is zero.
+    /// @{
     T x{0}, y{0}, z{0};
+    /// @}
 
     constexpr vec3() noexcept = default;
+    /// (x, y, z).
     constexpr vec3(T x_, T y_, T z_) noexcept : x(x_), y(y_), z(z_) {}
     /// Converts between precisions (explicit: it may round).
     template <class U>
     constexpr explicit vec3(const vec3<U>& v) noexcept
         : x(static_cast<T>(v.x)), y(static_cast<T>(v.y)), z(static_cast<T>(v.z)) {}
 
+    /// Compound assignment: *this = *this op operand.
+    /// @{
     constexpr vec3& operator+=(const vec3& b) noexcept { return *this = *this + b; }
     constexpr vec3& operator-=(const vec3& b) noexcept { return *this = *this - b; }
     constexpr vec3& operator*=(T s) noexcept { return *this = *this * s; }
     constexpr vec3& operator/=(T s) noexcept { return *this = *this / s; }
+    /// @}
 
+    /// Component-wise sum, difference, negation, and scaling by s.
+    /// @{
     friend constexpr vec3 operator+(const vec3& a, const vec3& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z};
     }
@@ -38,15 +49,20 @@ struct vec3 {
     friend constexpr vec3 operator*(const vec3& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
     friend constexpr vec3 operator*(T s, const vec3& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
     friend constexpr vec3 operator/(const vec3& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+    /// @}
     /// Exact comparison of every component (NaN != NaN).
     friend constexpr bool operator==(const vec3& a, const vec3& b) noexcept {
         return a.x == b.x && a.y == b.y && a.z == b.z;
     }
+    /// !(a == b).
     friend constexpr bool operator!=(const vec3& a, const vec3& b) noexcept { return !(a == b); }
 };
 
+/// vec3 of float and double.
+/// @{
 using vec3f = vec3<float>;
 using vec3d = vec3<double>;
+/// @}
 
 /// a · b.
 template <class T>
