@@ -54,6 +54,39 @@ if(HAMILTON_INSTALL)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfigVersion.cmake
           DESTINATION ${_hamilton_cmake_dir})
+  # pkg-config: hamilton.pc, written at install time so its prefix is the one installed into
+  # (cmake --install --prefix, or /usr in the .deb). Header-only: Cflags only, no Libs.
+  install(CODE "set(HAMILTON_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+    set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+    set(PROJECT_DESCRIPTION \"${PROJECT_DESCRIPTION}\")
+    set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/hamilton.pc.in\"
+                   \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/hamilton.pc\" @ONLY)")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/hamilton.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+  # The gdb pretty-printer (source it from .gdbinit; docs/integration.md) and the licence, where
+  # Debian keeps it (share/doc/<package>/copyright).
+  install(FILES tools/gdb/hamilton_printers.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hamilton/gdb)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/hamilton RENAME copyright)
+
+  # A .deb (cpack -G DEB): architecture-independent, no dependencies.
+  set(HAMILTON_PACKAGE_MAINTAINER "hamilton maintainers" CACHE STRING "Maintainer field of the .deb")
+  set(CPACK_PACKAGE_NAME hamilton)
+  set(CPACK_PACKAGE_VENDOR "hamilton")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+  set(CPACK_PACKAGE_DESCRIPTION "hamilton is a header-only C++17 quaternion library: the headers, \
+the CMake package, hamilton.pc for pkg-config and a gdb pretty-printer.")
+  set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+  set(CPACK_PACKAGE_CONTACT "${HAMILTON_PACKAGE_MAINTAINER}")
+  set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE all)
+  set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${HAMILTON_PACKAGE_MAINTAINER}")
+  set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "")
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+  include(CPack)
 endif()
 
 if(HAMILTON_BUILD_TESTS)

@@ -58,3 +58,24 @@ endforeach()
 
 add_subdirectory(accuracy)
 add_subdirectory(fuzz)
+add_subdirectory(gdb)
+
+# pkg-config and the .deb, when the tools exist (Debian: pkg-config, dpkg).
+find_program(HAMILTON_PKG_CONFIG NAMES pkg-config pkgconf)
+find_program(HAMILTON_DPKG_DEB dpkg-deb)
+set(_package_env -DCXX=${CMAKE_CXX_COMPILER} -DCXXFLAGS=${CMAKE_CXX_FLAGS} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
+if(HAMILTON_PKG_CONFIG)
+  add_test(NAME package_pkg_config
+           COMMAND ${CMAKE_COMMAND} -DPKG_CONFIG=${HAMILTON_PKG_CONFIG} -DPREFIX=${_prefix} ${_package_env}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-pkg-config
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/pkg_config.cmake)
+  set_tests_properties(package_pkg_config PROPERTIES FIXTURES_REQUIRED hamilton_installed LABELS package)
+endif()
+if(HAMILTON_PKG_CONFIG AND HAMILTON_DPKG_DEB)
+  add_test(NAME package_deb
+           COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DDPKG_DEB=${HAMILTON_DPKG_DEB}
+                   -DPKG_CONFIG=${HAMILTON_PKG_CONFIG} -DBUILD_DIR=${PROJECT_BINARY_DIR} ${_package_env}
+                   -DGENERATOR=${CMAKE_GENERATOR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/deb
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb.cmake)
+  set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 300)
+endif()

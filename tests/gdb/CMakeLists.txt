@@ -1,0 +1,24 @@
+# SPDX-License-Identifier: MIT
+# The gdb pretty-printer (tools/gdb/hamilton_printers.py): gdb runs gdb_program in batch mode with
+# the printer sourced, and check_gdb.cmake matches what it prints (label gdb). Without gdb the test
+# is not added, unless HAMILTON_REQUIRE_GDB is set (CI sets it): then a test reports gdb missing.
+option(HAMILTON_REQUIRE_GDB "Fail the test suite when gdb is not found" OFF)
+find_program(HAMILTON_GDB gdb)
+
+add_executable(gdb_program gdb_program.cpp)
+target_link_libraries(gdb_program PRIVATE hamilton::hamilton hamilton_project_options)
+# Locals must exist in the debugger: no optimization, full debug information.
+target_compile_options(gdb_program PRIVATE -O0 -g)
+
+if(HAMILTON_GDB)
+  add_test(NAME gdb_printers
+           COMMAND ${CMAKE_COMMAND} -DGDB=${HAMILTON_GDB} -DPROGRAM=$<TARGET_FILE:gdb_program>
+                   -DPRINTERS=${PROJECT_SOURCE_DIR}/tools/gdb/hamilton_printers.py
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_gdb.cmake)
+  set_tests_properties(gdb_printers PROPERTIES LABELS gdb TIMEOUT 120)
+elseif(HAMILTON_REQUIRE_GDB)
+  add_test(NAME gdb_printers COMMAND ${CMAKE_COMMAND} -E echo "HAMILTON_REQUIRE_GDB is set but gdb was not found")
+  set_tests_properties(gdb_printers PROPERTIES LABELS gdb WILL_FAIL TRUE)
+else()
+  message(STATUS "hamilton: gdb not found; the gdb pretty-printer test is skipped")
+endif()
