@@ -89,6 +89,14 @@ the CMake package, hamilton.pc for pkg-config and a gdb pretty-printer.")
   include(CPack)
 endif()
 
+# The single-header amalgamation, into <build>/single_include (tools/amalgamate.cmake).
+if(PROJECT_IS_TOP_LEVEL)
+  add_custom_target(single_header
+    COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include
+            -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/single_include -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/amalgamate.cmake
+    VERBATIM COMMENT "single header: ${CMAKE_CURRENT_BINARY_DIR}/single_include/hamilton.hpp")
+endif()
+
 if(HAMILTON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

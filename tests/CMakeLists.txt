@@ -79,3 +79,16 @@ if(HAMILTON_PKG_CONFIG AND HAMILTON_DPKG_DEB)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/deb.cmake)
   set_tests_properties(package_deb PROPERTIES LABELS package TIMEOUT 300)
 endif()
+
+# The single-header amalgamation (tools/amalgamate.cmake): every example builds and runs against it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  if(CMAKE_CXX_STANDARD)
+    set(_single_std ${CMAKE_CXX_STANDARD})
+  else()
+    set(_single_std 17)
+  endif()
+  add_test(NAME single_header_examples
+           COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_single_std}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/single-header -P ${CMAKE_CURRENT_SOURCE_DIR}/package/single_header.cmake)
+  set_tests_properties(single_header_examples PROPERTIES LABELS package TIMEOUT 600)
+endif()
