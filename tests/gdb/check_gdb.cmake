@@ -2,6 +2,7 @@
 # cmake -DGDB=... -DPROGRAM=... -DPRINTERS=... -P check_gdb.cmake
 # Runs PROGRAM under gdb in batch mode with the hamilton printers sourced, stops in
 # hamilton_gdb_stop(), prints main's locals, and requires every expected line below.
+cmake_minimum_required(VERSION 3.25)
 execute_process(
   COMMAND ${GDB} -batch -nx -ex "source ${PRINTERS}" -ex "break hamilton_gdb_stop" -ex run -ex up
           -ex "info locals" ${PROGRAM}

@@ -3,6 +3,7 @@
 #       -DCXX=... -DCXXFLAGS=... -DGENERATOR=... -P deb.cmake
 # Builds the .deb with CPack, checks its control fields and contents, extracts it into a temporary
 # root and builds consumers against that root only: with find_package and with pkg-config.
+cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/consumer.cmake)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})

@@ -4,6 +4,7 @@
 # runs every example against it with -I WORK/single only (never include/): each example's
 # #include <hamilton/X.hpp> becomes "hamilton.hpp", or "hamilton_X.hpp" for an opt-in header.
 # Also compiles every generated file twice in one translation unit (#pragma once).
+cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${SOURCE_DIR}/include -DOUTPUT_DIR=${WORK}/single
                         -P ${SOURCE_DIR}/tools/amalgamate.cmake RESULT_VARIABLE rc)
