@@ -64,6 +64,12 @@ add_subdirectory(gdb)
 find_program(HAMILTON_PKG_CONFIG NAMES pkg-config pkgconf)
 find_program(HAMILTON_DPKG_DEB dpkg-deb)
 set(_package_env -DCXX=${CMAKE_CXX_COMPILER} -DCXXFLAGS=${CMAKE_CXX_FLAGS} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
+# The standard the script-driven compiles (single header, docs snippets) use: the build's own.
+if(CMAKE_CXX_STANDARD)
+  set(_hamilton_script_std ${CMAKE_CXX_STANDARD})
+else()
+  set(_hamilton_script_std 17)
+endif()
 if(HAMILTON_PKG_CONFIG)
   add_test(NAME package_pkg_config
            COMMAND ${CMAKE_COMMAND} -DPKG_CONFIG=${HAMILTON_PKG_CONFIG} -DPREFIX=${_prefix} ${_package_env}
@@ -82,13 +88,8 @@ endif()
 
 # The single-header amalgamation (tools/amalgamate.cmake): every example builds and runs against it.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  if(CMAKE_CXX_STANDARD)
-    set(_single_std ${CMAKE_CXX_STANDARD})
-  else()
-    set(_single_std 17)
-  endif()
   add_test(NAME single_header_examples
-           COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_single_std}
+           COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_hamilton_script_std}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/single-header -P ${CMAKE_CURRENT_SOURCE_DIR}/package/single_header.cmake)
   set_tests_properties(single_header_examples PROPERTIES LABELS package TIMEOUT 600)
 endif()

@@ -11,14 +11,8 @@ if(HAMILTON_BUILD_EXAMPLES)
   set_tests_properties(docs_example_outputs PROPERTIES LABELS docs TIMEOUT 300)
 endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  if(CMAKE_CXX_STANDARD)
-    set(_snippet_std ${CMAKE_CXX_STANDARD})
-  else()
-    set(_snippet_std 17)
-  endif()
   add_test(NAME docs_compile_snippets
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER}
-                   -DCXXFLAGS=${CMAKE_CXX_FLAGS} -DSTANDARD=${_snippet_std}
+           COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_hamilton_script_std}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/snippets -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_snippets.cmake)
   set_tests_properties(docs_compile_snippets PROPERTIES LABELS docs TIMEOUT 300)
 endif()
