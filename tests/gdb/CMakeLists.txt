@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: MIT
 # The gdb pretty-printer (tools/gdb/hamilton_printers.py): gdb runs gdb_program in batch mode with
 # the printer sourced, and check_gdb.cmake matches what it prints (label gdb). Without gdb the test
-# is not added, unless HAMILTON_REQUIRE_GDB is set (CI sets it): then a test reports gdb missing.
-option(HAMILTON_REQUIRE_GDB "Fail the test suite when gdb is not found" OFF)
+# is not added, unless HAMILTON_REQUIRE_GDB is ON (.ci/run sets it in the environment): then a test reports gdb missing.
+# Defaults to the environment variable of the same name, so CI can require it under any preset.
+if(DEFINED ENV{HAMILTON_REQUIRE_GDB})
+  set(_require_gdb_default $ENV{HAMILTON_REQUIRE_GDB})
+else()
+  set(_require_gdb_default OFF)
+endif()
+option(HAMILTON_REQUIRE_GDB "Fail the test suite when gdb is not found" ${_require_gdb_default})
 find_program(HAMILTON_GDB gdb)
 
 add_executable(gdb_program gdb_program.cpp)
