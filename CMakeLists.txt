@@ -14,6 +14,7 @@ option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVE
 option(HAMILTON_BUILD_BENCH "Build hamilton's benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_INSTALL "Generate hamilton's install target" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_DOCS "Build hamilton's API reference with Doxygen (target docs)" OFF)
 option(HAMILTON_NO_EXCEPTIONS "Build hamilton's own targets with -fno-exceptions -fno-rtti" OFF)
 
 include(GNUInstallDirs)
@@ -53,11 +54,55 @@ if(HAMILTON_INSTALL)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfig.cmake
                 ${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfigVersion.cmake
           DESTINATION ${_hamilton_cmake_dir})
+  # pkg-config: hamilton.pc, written at install time so its prefix is the one installed into
+  # (cmake --install --prefix, or /usr in the .deb). Header-only: Cflags only, no Libs.
+  install(CODE "set(HAMILTON_PC_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+    set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+    set(PROJECT_DESCRIPTION \"${PROJECT_DESCRIPTION}\")
+    set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+    configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/hamilton.pc.in\"
+                   \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/hamilton.pc\" @ONLY)")
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/hamilton.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
+  # The gdb pretty-printer (source it from .gdbinit; docs/integration.md) and the licence, where
+  # Debian keeps it (share/doc/<package>/copyright).
+  install(FILES tools/gdb/hamilton_printers.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hamilton/gdb)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/hamilton RENAME copyright)
+
+  # A .deb (cpack -G DEB): architecture-independent, no dependencies.
+  set(HAMILTON_PACKAGE_MAINTAINER "hamilton maintainers" CACHE STRING "Maintainer field of the .deb")
+  set(CPACK_PACKAGE_NAME hamilton)
+  set(CPACK_PACKAGE_VENDOR "hamilton")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+  set(CPACK_PACKAGE_DESCRIPTION "hamilton is a header-only C++17 quaternion library: the headers, \
+the CMake package, hamilton.pc for pkg-config and a gdb pretty-printer.")
+  set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+  set(CPACK_PACKAGE_CONTACT "${HAMILTON_PACKAGE_MAINTAINER}")
+  set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_ARCHITECTURE all)
+  set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${HAMILTON_PACKAGE_MAINTAINER}")
+  set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "")
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS OFF)
+  include(CPack)
+endif()
+
+# The single-header amalgamation, into <build>/single_include (tools/amalgamate.cmake).
+if(PROJECT_IS_TOP_LEVEL)
+  add_custom_target(single_header
+    COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/include
+            -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/single_include -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/amalgamate.cmake
+    VERBATIM COMMENT "single header: ${CMAKE_CURRENT_BINARY_DIR}/single_include/hamilton.hpp")
 endif()
 
 if(HAMILTON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HAMILTON_BUILD_DOCS OR HAMILTON_BUILD_TESTS)
+  add_subdirectory(docs)
 endif()
 if(HAMILTON_BUILD_EXAMPLES)
   enable_testing()

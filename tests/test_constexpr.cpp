@@ -58,3 +58,9 @@ TEST_CASE("pi, radians and degrees are constexpr", "[constexpr][constants]") {
     STATIC_REQUIRE(radians(180) == pi<double>);  // an integer argument gives double
     STATIC_REQUIRE(detail::pi<long double> == pi<long double>);
 }
+
+TEST_CASE("from_wxyz is constexpr and puts w first", "[constexpr][quat]") {
+    STATIC_REQUIRE(from_wxyz(1.0, 0, 0, 0) == quatd{});
+    STATIC_REQUIRE(from_wxyz(4.0, 1, 2, 3) == 4 + 1_i + 2_j + 3_k);
+    STATIC_REQUIRE(from_wxyz(1.0f, 2, 3, 4) == quatf{2, 3, 4, 1});
+}

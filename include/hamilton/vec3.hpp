@@ -11,27 +11,38 @@
 
 namespace hamilton {
 
+/// A 3-D vector of T (float, double or long double), stored x, y, z.
 template <class T>
 struct vec3 {
     static_assert(detail::is_real_v<T>, "hamilton::vec3<T> needs T = float, double or long double");
+    /// The component type.
     using value_type = T;
 
+    /// The components; a default vec3 is zero.
+    /// @{
     T x{0}, y{0}, z{0};
+    /// @}
 
     constexpr vec3() noexcept = default;
+    /// (x, y, z).
     constexpr vec3(T x_, T y_, T z_) noexcept : x(x_), y(y_), z(z_) {}
     /// Converts between precisions (explicit: it may round).
     template <class U>
     constexpr explicit vec3(const vec3<U>& v) noexcept
         : x(static_cast<T>(v.x)), y(static_cast<T>(v.y)), z(static_cast<T>(v.z)) {}
 
+    /// Compound assignment: *this = *this op operand.
+    /// @{
     constexpr vec3& operator+=(const vec3& b) noexcept { return *this = *this + b; }
     constexpr vec3& operator-=(const vec3& b) noexcept { return *this = *this - b; }
     template <class S, detail::if_arithmetic<S> = 0>
     constexpr vec3& operator*=(S s) noexcept { return *this = *this * static_cast<T>(s); }
     template <class S, detail::if_arithmetic<S> = 0>
     constexpr vec3& operator/=(S s) noexcept { return *this = *this / static_cast<T>(s); }
+    /// @}
 
+    /// Component-wise sum, difference, negation, and scaling by s.
+    /// @{
     friend constexpr vec3 operator+(const vec3& a, const vec3& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z};
     }
@@ -42,24 +53,32 @@ struct vec3 {
     friend constexpr vec3 operator*(const vec3& a, T s) noexcept { return {a.x * s, a.y * s, a.z * s}; }
     friend constexpr vec3 operator*(T s, const vec3& a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
     friend constexpr vec3 operator/(const vec3& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
+    /// @}
     /// Exact comparison of every component (NaN != NaN).
     friend constexpr bool operator==(const vec3& a, const vec3& b) noexcept {
         return a.x == b.x && a.y == b.y && a.z == b.z;
     }
+    /// !(a == b).
     friend constexpr bool operator!=(const vec3& a, const vec3& b) noexcept { return !(a == b); }
 };
 
+/// vec3 of float, double and long double.
+/// @{
 using vec3f = vec3<float>;
 using vec3d = vec3<double>;
 using vec3l = vec3<long double>;
+/// @}
 
-// A scalar of any arithmetic type scales a vec3 (converted to T inside, explicitly): vec3f * 0.5.
+/// v * s, s * v and v / s for a scalar s of any arithmetic type (converted to T inside,
+/// explicitly): vec3f * 0.5.
+/// @{
 template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
 constexpr vec3<T> operator*(const vec3<T>& v, S s) noexcept { return v * static_cast<T>(s); }
 template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
 constexpr vec3<T> operator*(S s, const vec3<T>& v) noexcept { return static_cast<T>(s) * v; }
 template <class T, class S, detail::if_arithmetic<S> = 0, std::enable_if_t<!std::is_same_v<S, T>, int> = 0>
 constexpr vec3<T> operator/(const vec3<T>& v, S s) noexcept { return v / static_cast<T>(s); }
+/// @}
 
 /// a · b.
 template <class T>

@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "fp.hpp"
+#include "traits.hpp"
 #include "vec3_impl.hpp"
 
 namespace hamilton {
@@ -17,11 +18,6 @@ template <class T>
 struct vec3;
 template <class T>
 struct quat;
-
-namespace detail {
-template <class S>
-using if_scalar = std::enable_if_t<std::is_arithmetic_v<S>, int>;
-}
 
 namespace detail {
 template <class T>
