@@ -14,3 +14,4 @@
 #include "frames.hpp"
 #include "io.hpp"
 #include "batch.hpp"
+#include "dualquat.hpp"
