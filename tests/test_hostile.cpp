@@ -698,3 +698,125 @@ TEMPLATE_TEST_CASE("hostile values: euler.hpp", "[hostile][euler]", HAMILTON_ALL
 TEMPLATE_TEST_CASE("hostile values: frames.hpp, batch.hpp, io.hpp", "[hostile][frames][batch][io]", HAMILTON_ALL_REAL_TYPES) {
     check(frames_batch_io_table<TestType>());
 }
+
+// ---------------------------------------------------------------------------------------------
+// dualquat.hpp: NaN, infinity, zero and non-unit parts, huge translations, degenerate blends.
+namespace {
+
+template <class T>
+bool all_nan_dq(const dualquat<T>& d) {
+    return hamilton::test::all_nan(d.real) && hamilton::test::all_nan(d.dual);
+}
+
+template <class T>
+table<T> dualquat_table() {
+    using H = h<T>;
+    using Q = quat<T>;
+    using V = vec3<T>;
+    using D = dualquat<T>;
+    using L = long double;
+    table<T> t;
+    const Q zero{0, 0, 0, 0}, nan_x{H::nan, 0, 0, 1}, inf_w{0, 0, 0, H::inf};
+    const Q z90 = from_axis_angle(V{0, 0, 1}, detail::pi<T> / 2);
+    const D id, nan_real{nan_x, zero}, nan_dual{Q{}, Q{0, H::nan, 0, 0}}, zero_real{zero, Q{1, 2, 3, 4}};
+    const D m = from_rotation_translation(z90, V{1, 2, 3});
+
+    // Construction: q is normalized inside; a zero q gives the pure translation; NaN propagates.
+    t.is("from_rotation_translation(3 z90, t).real = z90", from_rotation_translation(z90 * T(3), V{1, 2, 3}).real, normalize(z90 * T(3)));
+    t.is("from_rotation_translation(zero, t).real = 1", from_rotation_translation(zero, V{1, 2, 3}).real, Q{});
+    t.is("from_rotation_translation(zero, t).dual = (t/2, 0)", from_rotation_translation(zero, V{2, 4, 6}).dual, Q{1, 2, 3, 0});
+    t.all_nan("from_rotation_translation(nan q, t).real", from_rotation_translation(nan_x, V{1, 2, 3}).real);
+    t.all_nan("from_rotation_translation(q, nan t).dual", from_rotation_translation(z90, V{H::nan, 0, 0}).dual);
+    // Parts: translation needs a non-zero finite real part.
+    t.all_nan("translation(zero real)", translation(zero_real));
+    t.all_nan("translation(inf real)", translation(D{inf_w, zero}));
+    t.all_nan("translation(nan real)", translation(nan_real));
+    t.near("translation(2 m) = translation(m)", translation(m * T(2)), vec3<L>{1, 2, 3}, 4);
+    t.near("translation(m scaled by min)", translation(m * H::min), vec3<L>{1, 2, 3}, 4);
+    t.is("rotation(zero real) = 1", rotation(zero_real), Q{});
+    // Huge translations: no overflow up to max / 8.
+    const V huge{H::max / 8, 0, 0};
+    t.is("translation(from_translation(max/8 x))", translation(from_translation(huge)), huge);
+    t.near("transform_point(z90 then max/8 x, x)", transform_point(from_rotation_translation(z90, huge), V{1, 0, 0}),
+           vec3<L>{(L)H::max / 8, 1, 0}, 4);
+    t.that("is_unit(z90 then max/8 x)", from_rotation_translation(z90, huge).real, "true",
+           is_unit(from_rotation_translation(z90, huge)));
+    // normalize: identity for a zero real part, NaN for NaN, direction for an infinite real part.
+    t.that("normalize(zero real) = identity", zero_real.real, "identity", normalize(zero_real) == id);
+    t.that("normalize(nan real) = all NaN", nan_x, "all NaN", all_nan_dq(normalize(nan_real)));
+    t.that("normalize(nan dual) = all NaN", nan_dual.dual, "all NaN", all_nan_dq(normalize(nan_dual)));
+    t.is("normalize(inf w, dual 1234).real = 1", normalize(D{inf_w, Q{1, 2, 3, 4}}).real, Q{});
+    t.is("normalize(inf w, dual 1234).dual = 0", normalize(D{inf_w, Q{1, 2, 3, 4}}).dual, zero);
+    const D bad{m.real * T(1e6), m.dual * T(1e6) + m.real * T(3e5)};
+    t.that("normalize(1e6 m + dual along real) is unit", bad.real, "is_unit", is_unit(normalize(bad)));
+    t.near("normalize(1e6 m + dual along real) keeps the translation", translation(normalize(bad)), vec3<L>{1, 2, 3}, 16);
+    const D tiny{m.real * H::min, m.dual * H::min};
+    t.that("normalize(m * min) is unit", tiny.real, "is_unit", is_unit(normalize(tiny)));
+    t.that("is_unit(nan) = false", nan_x, "false", !is_unit(nan_real));
+    t.that("is_unit(2 m) = false", m.real, "false", !is_unit(m * T(2)));
+    // inverse: NaN for a zero or NaN real part; any other real part works.
+    t.all_nan("inverse(zero real).real", inverse(zero_real).real);
+    t.all_nan("inverse(nan real).real", inverse(nan_real).real);
+    t.near("inverse(2 m) * (2 m) = 1 (real)", (inverse(m * T(2)) * (m * T(2))).real, quat<L>{}, 8);
+    // Matrices.
+    t.all_nan("to_mat4(zero real) linear part", to_mat4(zero_real).linear());
+    t.all_nan("to_mat4(nan real) linear part", to_mat4(nan_real).linear());
+    mat4<T> mm = to_mat4(m);
+    auto nullopt_for = [&](const char* call, std::size_t r, std::size_t c, T v) {
+        mat4<T> x = mm;
+        x(r, c) = v;
+        t.that(call, Q{}, "nullopt", !try_from_mat4(x).has_value());
+    };
+    nullopt_for("try_from_mat4(nan entry)", 1, 2, H::nan);
+    nullopt_for("try_from_mat4(inf translation)", 0, 3, H::inf);
+    nullopt_for("try_from_mat4(projective row)", 3, 1, H::den);
+    nullopt_for("try_from_mat4(bottom-right 0)", 3, 3, 0);
+    nullopt_for("try_from_mat4(scale 2 in x)", 0, 0, mm(0, 0) * 2 + T(1));
+    t.that("try_from_mat4(zero linear part)", Q{}, "nullopt", !try_from_mat4(mat4<T>(mat3<T>{V{}, V{}, V{}})).has_value());
+    t.that("from_mat4(nan entry) = all NaN", Q{}, "all NaN", all_nan_dq(from_mat4(mat4<T>(mat3<T>{V{H::nan, 0, 0}, V{}, V{}}))));
+    mat4<T> far = mat4<T>(mat3<T>{}, huge);
+    t.that("try_from_mat4(translation max/8) works", huge, "the translation",
+           try_from_mat4(far).has_value() && translation(*try_from_mat4(far)) == huge);
+    // Screws.
+    const screw<T> sid = to_screw(id);
+    t.that("to_screw(identity) = +x, 0, 0, 0", sid.axis, "+x, 0, 0, 0",
+           sid.axis == V{1, 0, 0} && sid.angle == 0 && sid.pitch == 0 && sid.moment == V{});
+    const screw<T> str = to_screw(from_translation(V{0, 0, -2}));
+    t.that("to_screw(translation -2z) = -z, 0, 2, 0", str.axis, "-z, 0, 2, 0",
+           str.axis == V{0, 0, -1} && str.angle == 0 && str.pitch == 2 && str.moment == V{});
+    t.is("to_screw(nan).angle", to_screw(nan_real).angle, H::nan);
+    t.that("from_screw(zero axis) = identity", V{}, "identity", from_screw(screw<T>{V{}, T(1), T(2), V{1, 0, 0}}) == id);
+    t.all_nan("from_screw(nan angle).real", from_screw(screw<T>{V{1, 0, 0}, H::nan, 0, V{}}).real);
+    // sclerp: NaN propagates; zero real parts normalize to the identity; equal ends stay.
+    t.that("sclerp(m, nan, 0.5) = all NaN", nan_x, "all NaN", all_nan_dq(sclerp(m, nan_real, T(0.5))));
+    t.that("sclerp(m, m, nan t) = all NaN", m.real, "all NaN", all_nan_dq(sclerp(m, m, H::nan)));
+    t.that("sclerp(zero real, zero real, 0.5) = identity", zero, "identity", sclerp(zero_real, zero_real, T(0.5)) == id);
+    t.near("sclerp(m, m, 0.5).real = m.real", sclerp(m, m, T(0.5)).real, quat<L>(m.real), 4);
+    t.near("sclerp(1, translation max/8, 0.5): half way",
+           translation(sclerp(id, from_translation(huge), T(0.5))), vec3<L>{(L)H::max / 16, 0, 0}, 1);
+    // blend: n = 0, zero and cancelling weights give the identity; NaN or infinite weights give NaN.
+    const D two[2] = {m, from_translation(V{1, 0, 0})};
+    const T w0[2] = {0, 0}, wc[2] = {1, -1}, wn[2] = {H::nan, 1}, wi[2] = {H::inf, 1}, wden[2] = {H::den, 0};
+    t.that("blend(n = 0) = identity", m.real, "identity", blend(two, w0, 0) == id);
+    t.that("blend(zero weights) = identity", m.real, "identity", blend(two, w0, 2) == id);
+    const D same[2] = {m, m};
+    t.that("blend(m, m; 1, -1) = identity", m.real, "identity", blend(same, wc, 2) == id);
+    t.that("blend(nan weight) = all NaN", m.real, "all NaN", all_nan_dq(blend(two, wn, 2)));
+    t.that("blend(inf weight) = all NaN", m.real, "all NaN", all_nan_dq(blend(two, wi, 2)));
+    t.near("blend(m; subnormal weight) = m", blend(two, wden, 2).real, quat<L>(m.real), 4);
+    // skin_points: a NaN bone moves only the vertices it influences.
+    const D palette[2] = {m, nan_real};
+    const bone_influence<T> inf[2] = {{{0, 0, 0, 0}, {1, 0, 0, 0}}, {{1, 0, 0, 0}, {1, 0, 0, 0}}};
+    const V in[2] = {V{1, 0, 0}, V{1, 0, 0}};
+    V out[2];
+    skin_points(palette, 2, inf, in, out, 2);
+    t.near("skin_points(m bone)", out[0], vec3<L>{1, 3, 3}, 4);
+    t.all_nan("skin_points(nan bone)", out[1]);
+    return t;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("hostile values: dualquat.hpp", "[hostile][dualquat]", HAMILTON_ALL_REAL_TYPES) {
+    check(dualquat_table<TestType>());
+}

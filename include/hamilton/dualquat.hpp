@@ -228,9 +228,11 @@ inline dualquat<T> from_screw(const screw<T>& s) noexcept {
 /// (constant angular speed about, and constant speed along, one fixed line). Shortest path: b is
 /// taken as -b when a.real · b.real < 0, so the relative angle is at most π. a and b are normalized
 /// first. Exactly normalize(a) at t = 0, within rounding of ±normalize(b) at t = 1; no 0/0 for a pure
-/// translation, zero angle or a half turn. Extrapolates for t outside [0, 1].
+/// translation, zero angle or a half turn. Extrapolates for t outside [0, 1]. NaN in (t included),
+/// NaN out; zero real parts normalize to the identity.
 template <class T>
 inline dualquat<T> sclerp(const dualquat<T>& a, const dualquat<T>& b, T t) noexcept {
+    if (detail::is_nan(t)) return {detail::nan_quat<T>(), detail::nan_quat<T>()};
     const dualquat<T> na = normalize(a);
     dualquat<T> nb = normalize(b);
     if (dot(na.real, nb.real) < T(0)) nb = -nb;
