@@ -39,16 +39,16 @@ lmat ref_rigid(const quat<T>& q_in, const vec3<T>& t) {
 }
 lmat mul(const lmat& a, const lmat& b) {
     lmat r{};
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-            for (int k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < 4; ++j)
+            for (std::size_t k = 0; k < 4; ++k) r[i][j] += a[i][k] * b[k][j];
     return r;
 }
 template <class T>
 vec3<L> apply_ref(const lmat& m, const vec3<T>& p) {
     const L v[3] = {(L)p.x, (L)p.y, (L)p.z};
     L o[3];
-    for (int i = 0; i < 3; ++i) o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3];
+    for (std::size_t i = 0; i < 3; ++i) o[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2] + m[i][3];
     return {o[0], o[1], o[2]};
 }
 /// max entry difference between our mat4 and the reference, over the largest reference entry.
