@@ -131,6 +131,19 @@ constexpr bound_row bounds[] = {
     {"from_euler(to_euler(q))",                 "near gimbal lock",    6, 6, 6},
     {"to_euler: middle angle",                  "near gimbal lock",    6, 6, 6},
     {"batch rotate (AoS, 64 points)",           "unit",                6, 6, 6},
+    {"dualquat a * b",                          "rigid",               8, 8, 8},
+    {"dualquat transform_point",                "rigid",               4, 4, 4},
+    {"dualquat translation",                    "rigid",               3, 3, 3},
+    {"dualquat normalize",                      "non-unit",            1.5, 1.5, 1.5},
+    {"dualquat to_mat4",                        "rigid",               4, 4, 4},
+    {"dualquat from_mat4",                      "rigid",               3, 3, 3},
+    {"dualquat to_screw: angle",                "rigid",               2, 2, 2},
+    {"dualquat to_screw: pitch",                "rigid",               4, 4, 4},
+    {"dualquat sclerp",                         "rigid",               8, 8, 8},
+    {"dualquat sclerp",                         "tiny angle",          4, 4, 4},
+    {"dualquat sclerp",                         "near pi",             12, 12, 12},
+    {"dualquat sclerp",                         "pure translation",    12, 12, 12},
+    {"dualquat blend (skin_points, 4 bones)",   "rigid",               16, 16, 16},
     // Drift (run_drift): max | |q| - 1 | over 10^6 compositions, deterministic per type.
     {"drift: normalize every step",             "1e6 steps",           2, 3, 3},
     {"drift: normalize every 1000",             "1e6 steps",           384, 256, 256},
@@ -161,6 +174,16 @@ constexpr const char* domain_legend[][2] = {
                          "(-pi, pi], middle angle 10^u rad (u in [-10, -3]) from its lock value "
                          "(+-pi/2, or 0 and pi for proper Euler orders); the quaternion built in long "
                          "double and rounded to T"},
+    {"rigid", "dual quaternions: from_rotation_translation of a unit quaternion (as 'unit') and a "
+              "translation with components uniform in [-10, 10], in T; points in [-1, 1]; errors of a "
+              "dual quaternion's dual part and of points are in ulps of |real| + |dual| and |p| + |t|"},
+    {"non-unit", "a rigid motion scaled by 10^u (u in [-3, 3]) plus a dual part along the real part "
+                 "(uniform in [-1, 1] times the scale): normalize's input"},
+    {"pure translation", "sclerp between two rigid motions with the same rotation"},
+    {"tiny angle, near pi (sclerp)", "sclerp from a 'rigid' a to b = a times a screw by 10^u or pi - 10^u rad "
+                                     "(u in [-10, -3]) about a random line through a point in [-5, 5]^3, pitch in "
+                                     "[-5, 5]; near pi, the reference takes the path the function took (the shortest "
+                                     "path's sign is decided by the rounding of a.real . b.real there)"},
     {"1e6 steps", "q <- q * step 10^6 times, the steps cycling through 4096 random rotations by "
                   "10^-3 rad (unit quaternions rounded to T); the error is max | |q| - 1 | over the run, "
                   "before any renormalization, in ulps"},
@@ -363,6 +386,7 @@ struct runner {
         interpolation();
         euler();
         batch();
+        dual_quaternions();
         drift();
     }
 
@@ -544,6 +568,17 @@ struct runner {
         });
     }
 
+    /// A matrix of R rounded to T entry by entry.
+    static mat3<T> rounded(const rm3<R>& m) {
+        mat3<T> mt;
+        for (std::size_t c = 0; c < 3; ++c) {
+            mt(0, c) = static_cast<T>(m.c[c].x);
+            mt(1, c) = static_cast<T>(m.c[c].y);
+            mt(2, c) = static_cast<T>(m.c[c].z);
+        }
+        return mt;
+    }
+
     /// The error of got against want where q and -q are the same answer.
     static double err_either_sign(const quat<T>& got, const rq<R>& want) {
         return std::min(err(got, want), err(got, want * R(-1)));
@@ -573,14 +608,7 @@ struct runner {
         auto mat_cases = [&](const char* domain, auto gen) {
             run("from_mat3", domain, [gen](rng& g) {
                 const rq<R> q = normalize(widen<R>(gen(g)));
-                const rm3<R> m = to_mat3(q);
-                mat3<T> mt;
-                for (std::size_t c = 0; c < 3; ++c) {
-                    mt(0, c) = static_cast<T>(m.c[c].x);
-                    mt(1, c) = static_cast<T>(m.c[c].y);
-                    mt(2, c) = static_cast<T>(m.c[c].z);
-                }
-                return err_either_sign(from_mat3(mt), q);
+                return err_either_sign(from_mat3(rounded(to_mat3(q))), q);
             });
         };
         mat_cases("unit", [](rng& g) { return unit_q<T>(g); });
@@ -780,6 +808,106 @@ struct runner {
             for (int i = 0; i < 64; ++i)
                 e = std::max(e, err(out[i], rotate(widen<R>(q), widen<R>(in[i])), length(widen<R>(in[i]))));
             return e;
+        });
+    }
+
+    // Dual quaternions: the dual part's error in ulps of |real| + |dual| (it is a translation, whose
+    // rounding is set by the rotation's as much as by its own size).
+    static dualquat<T> rigid(rng& g) { return from_rotation_translation(unit_q<T>(g), random_vec<T>(g, 10)); }
+    static double err_dq(const dualquat<T>& got, const rdq<R>& want) {
+        const R m = length(want.r) + length(want.d);
+        return std::max(err(got.real, want.r, m), err(got.dual, want.d, m));
+    }
+    void dual_quaternions() {
+        run("dualquat a * b", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g), b = rigid(g);
+            return err_dq(a * b, widen<R>(a) * widen<R>(b));
+        });
+        run("dualquat transform_point", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            const vec3<T> p = random_vec<T>(g);
+            const rv<R> t = translation(widen<R>(a));
+            return err(transform_point(a, p), transform_point(widen<R>(a), widen<R>(p)), length(widen<R>(p)) + length(t));
+        });
+        run("dualquat translation", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            return err(translation(a), translation(widen<R>(a)));
+        });
+        run("dualquat normalize", "non-unit", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            const T k = static_cast<T>(pow10(uniform(g, -3, 3))), along = static_cast<T>(uniform(g, -1, 1)) * k;
+            const dualquat<T> bad{a.real * k, a.dual * k + a.real * along};
+            return err_dq(normalize(bad), normalize(widen<R>(bad)));
+        });
+        run("dualquat to_mat4", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            const mat4<T> m = to_mat4(a);
+            const rv<R> t = translation(widen<R>(a));
+            return std::max(err(m.linear(), to_mat3(widen<R>(a.real))), err(m.translation(), t, length(t) + R(1)));
+        });
+        run("dualquat from_mat4", "rigid", [](rng& g) {
+            // A rigid matrix rounded to T from R, against the motion it was rounded from.
+            const rq<R> q = normalize(widen<R>(unit_q<long double>(g)));
+            const vec3<T> t = random_vec<T>(g, 10);
+            const dualquat<T> d = from_mat4(mat4<T>(rounded(to_mat3(q)), t));
+            return std::max(err_either_sign(d.real, q), err(translation(d), widen<R>(t), length(widen<R>(t)) + R(1)));
+        });
+        run("dualquat to_screw: angle", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            const rq<R> r = widen<R>(a.real);
+            const R angle = R(2) * r_atan2(length(vector(r)), r_abs(r.w));
+            return err(to_screw(a).angle, angle, angle);
+        });
+        run("dualquat to_screw: pitch", "rigid", [](rng& g) {
+            const dualquat<T> a = rigid(g);
+            const rq<R> r = widen<R>(a.real);
+            const rv<R> l = vector(r) * ((r.w < R(0) ? R(-1) : R(1)) / length(vector(r)));
+            const rv<R> t = translation(widen<R>(a));
+            return err(to_screw(a).pitch, dot(t, l), length(t));
+        });
+        auto sclerp_case = [](auto gen_delta) {
+            return [gen_delta](rng& g) {
+                const dualquat<T> a = rigid(g);
+                const dualquat<T> b = a * gen_delta(g);
+                const T t = static_cast<T>(uniform(g, 0, 1));
+                // The shortest path negates b when a.real · b.real < 0. Within rounding of a half
+                // turn the two paths are equally short and that sign is decided by rounding; the
+                // reference takes the path the function took (the decision as computed in T).
+                const bool negate_b = dot(normalize(a).real, normalize(b).real) < T(0);
+                return err_dq(sclerp(a, b, t), sclerp(widen<R>(a), widen<R>(b), R(t), negate_b));
+            };
+        };
+        auto screw_by = [](rng& g, long double angle) {
+            const vec3<T> axis(random_axis<T>(g));
+            const vec3<T> c = random_vec<T>(g, 5);
+            return from_screw(screw<T>{axis, static_cast<T>(angle), static_cast<T>(uniform(g, -5, 5)), cross(c, axis)});
+        };
+        run("dualquat sclerp", "rigid", sclerp_case([](rng& g) { return rigid(g); }));
+        run("dualquat sclerp", "tiny angle", sclerp_case([screw_by](rng& g) { return screw_by(g, tiny_angle(g)); }));
+        run("dualquat sclerp", "near pi", sclerp_case([screw_by](rng& g) { return screw_by(g, near_pi_angle(g)); }));
+        run("dualquat sclerp", "pure translation",
+            sclerp_case([](rng& g) { return from_translation(random_vec<T>(g, 10)); }));
+        run("dualquat blend (skin_points, 4 bones)", "rigid", [](rng& g) {
+            const dualquat<T> palette[4] = {rigid(g), rigid(g), rigid(g), rigid(g)};
+            bone_influence<T> v;
+            T sum(0);
+            for (std::uint32_t k = 0; k < 4; ++k) {
+                v.bone[k] = k;
+                v.weight[k] = static_cast<T>(uniform(g, 0, 1));
+                sum += v.weight[k];
+            }
+            const vec3<T> p = random_vec<T>(g);
+            vec3<T> out;
+            skin_points(palette, 4, &v, &p, &out, 1);
+            rdq<R> acc{rq<R>{R(0), R(0), R(0), R(0)}, rq<R>{R(0), R(0), R(0), R(0)}};
+            const rdq<R> first = widen<R>(palette[0]);
+            for (int k = 0; k < 4; ++k) {
+                const rdq<R> b = widen<R>(palette[k]);
+                const R w = R(v.weight[k]) * (dot(first.r, b.r) < R(0) ? R(-1) : R(1));
+                acc = {acc.r + b.r * w, acc.d + b.d * w};
+            }
+            const rdq<R> n = normalize(acc);
+            return err(out, transform_point(n, widen<R>(p)), length(widen<R>(p)) + length(translation(n)));
         });
     }
 

@@ -225,4 +225,49 @@ template <class R> rq<R> axis_rotation(int i, R angle) {
     return {i == 0 ? s : R(0), i == 1 ? s : R(0), i == 2 ? s : R(0), c};
 }
 
+// Dual quaternions (dualquat.hpp), as (real, dual) pairs in R, by the textbook route: the screw
+// decomposed into axis, angle, pitch and moment, scaled, and rebuilt.
+template <class R>
+struct rdq {
+    rq<R> r, d;
+};
+template <class R, class T>
+rdq<R> widen(const dualquat<T>& q) {
+    return {widen<R>(q.real), widen<R>(q.dual)};
+}
+template <class R> rdq<R> operator*(const rdq<R>& a, const rdq<R>& b) { return {a.r * b.r, a.r * b.d + a.d * b.r}; }
+template <class R> rdq<R> conjugate(const rdq<R>& a) { return {conjugate(a.r), conjugate(a.d)}; }
+/// 2 vec(d r̄) / |r|².
+template <class R> rv<R> translation(const rdq<R>& a) {
+    return vector(a.d * conjugate(a.r)) * (R(2) / dot(a.r, a.r));
+}
+/// The nearest unit dual quaternion: (r / |r|, d / |r| - r (r · d) / |r|³).
+template <class R> rdq<R> normalize(const rdq<R>& a) {
+    const R n = length(a.r);
+    const rq<R> r = a.r * (R(1) / n), d = a.d * (R(1) / n);
+    return {r, d - r * dot(r, d)};
+}
+/// The point p moved by a (normalized in R first): rotate(r, p) + translation.
+template <class R> rv<R> transform_point(const rdq<R>& a, rv<R> p) { return rotate(a.r, p) + translation(a); }
+/// a (a⁻¹ b')^t along the screw of a⁻¹ b', via axis, angle, pitch, moment; b' = -b when negate_b.
+template <class R> rdq<R> sclerp(rdq<R> a, rdq<R> b, R t, bool negate_b) {
+    a = normalize(a);
+    b = normalize(b);
+    if (negate_b) b = {b.r * R(-1), b.d * R(-1)};
+    const rdq<R> delta = conjugate(a) * b;
+    const rv<R> tr = translation(delta), rvec = vector(delta.r);
+    const R s = length(rvec);
+    rdq<R> p;
+    if (s == R(0)) {
+        p = {rq<R>{}, delta.d * t};
+    } else {
+        const rv<R> l = rvec * (R(1) / s);
+        const R half = r_atan2(s, delta.r.w), pitch = dot(tr, l);
+        const rv<R> m = (cross(tr, l) + (tr - l * pitch) * (delta.r.w / s)) * R(0.5);
+        const R sn = r_sin(t * half), cs = r_cos(t * half);
+        p = {make(l * sn, cs), make(l * (R(0.5) * t * pitch * cs) + m * sn, R(-0.5) * t * pitch * sn)};
+    }
+    return a * p;
+}
+
 }  // namespace hamilton::accuracy
