@@ -215,7 +215,8 @@ inline screw<T> to_screw(const dualquat<T>& unit_dq) noexcept {
 /// The unit dual quaternion of a screw: real = (sin(angle/2) axis, cos(angle/2)),
 /// dual = (½ pitch cos(angle/2) axis + sin(angle/2) moment, -½ pitch sin(angle/2)), unit. axis is
 /// normalized inside and the moment's component along it removed (a Plücker line has moment ⟂ axis);
-/// a zero axis gives the identity. to_screw(from_screw(s)) == s for angle in (0, π]. NaN in, NaN out.
+/// a zero axis gives the identity. to_screw(from_screw(s)) recovers s to rounding for a unit axis, an
+/// angle in (0, π) and a moment ⟂ axis (tested). NaN in, NaN out.
 template <class T>
 inline dualquat<T> from_screw(const screw<T>& s) noexcept {
     const vec3<T> axis = normalize(s.axis);
