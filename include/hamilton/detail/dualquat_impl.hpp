@@ -48,13 +48,24 @@ constexpr vec3<T> dq_translation(const quat<T>& r_any, const quat<T>& d_any) noe
 // gives the identity; NaN anywhere gives NaN; an infinite real part gives its direction (as
 // quat normalize) and a dual part divided by infinity.
 template <class T>
-dq_parts<T> dq_normalize(const quat<T>& r, const quat<T>& d) noexcept {
+dq_parts<T> dq_normalize_guarded(const quat<T>& r, const quat<T>& d) noexcept {
     if (has_nan(r) || has_nan(d)) return nan_dq<T>();
     const T len = length(r);
     if (len == T(0)) return {quat<T>{}, quat<T>{T(0), T(0), T(0), T(0)}};
     const quat<T> ru = normalize(r);
     const quat<T> du = is_inf(len) ? d * T(0) : d / len;
     return {ru, du - ru * dot(ru, du)};
+}
+template <class T>
+dq_parts<T> dq_normalize(const quat<T>& r, const quat<T>& d) noexcept {
+    const T n = length_squared(r);
+    if (squares_in_range(n) && !has_nan(d)) {  // the common case: the guarded path's arithmetic
+        const T len = std::sqrt(n);
+        const quat<T> ru{r.x / len, r.y / len, r.z / len, r.w / len};
+        const quat<T> du{d.x / len, d.y / len, d.z / len, d.w / len};
+        return {ru, du - ru * dot(ru, du)};
+    }
+    return dq_normalize_guarded(r, d);
 }
 
 // The rigid transform of a 4×4 matrix, or false: the bottom row must be exactly 0 0 0 1, every entry
