@@ -19,3 +19,4 @@
 #include "interpolation.hpp"
 #include "frames.hpp"
 #include "batch.hpp"
+#include "dualquat.hpp"
