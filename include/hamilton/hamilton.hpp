@@ -14,3 +14,5 @@
 #include "frames.hpp"
 #include "io.hpp"
 #include "batch.hpp"
+#include "estimation.hpp"
+#include "decompose.hpp"

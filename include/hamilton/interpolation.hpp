@@ -10,9 +10,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <random>
 
+#include "detail/motion_impl.hpp"
 #include "functions.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
@@ -168,6 +170,104 @@ quat<T> random_rotation(Generator& gen) noexcept {
     const T r1 = std::sqrt(T(1) - u1), r2 = std::sqrt(u1);
     const T a1 = T(2) * detail::pi<T> * u2, a2 = T(2) * detail::pi<T> * u3;
     return {r1 * std::sin(a1), r1 * std::cos(a1), r2 * std::sin(a2), r2 * std::cos(a2)};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Motion between two orientations, and a rotation spline for keys at uneven times.
+
+/// The constant world-frame angular velocity (rad/s) that takes unit q0 to unit q1 in time dt along
+/// the shortest arc: to_rotation_vector(q1 q0^-1) / dt, so |ω dt| <= π and
+/// integrate_world_angular_velocity(q0, ω, dt) ≡ q1. q1 ≡ -q0 (the same orientation) gives zero,
+/// as q1 = q0 does; dt = 0 gives the zero vector (no motion can be inferred); dt < 0 is allowed
+/// (time runs back). NaN in, NaN out.
+template <class T>
+vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
+    if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
+    if (dt == T(0)) return {};
+    return to_rotation_vector(unit_q1 * conjugate(unit_q0)) / dt;
+}
+
+/// As world_angular_velocity, about the body's own axes: to_rotation_vector(q0^-1 q1) / dt, the
+/// inverse of integrate_local_angular_velocity; equal to rotate(conjugate(q0), world velocity).
+/// Same results for dt = 0, q1 ≡ -q0 and NaN.
+template <class T>
+vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
+    if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
+    if (dt == T(0)) return {};
+    return to_rotation_vector(conjugate(unit_q0) * unit_q1) / dt;
+}
+
+/// Turns unit `from` toward unit `to` by at most max_angle_rad along the shortest arc: `to` itself
+/// (bitwise, its sign as given) once angle_between(from, to) <= max_angle_rad or the angle is 0,
+/// else slerp(from, to, max_angle_rad / angle). A negative max_angle_rad turns away from `to` along
+/// the same arc by |max_angle_rad|, stopping at the rotation π from `to` (Unity's RotateTowards
+/// also moves away for a negative step; it does not stop). NaN in, NaN out.
+template <class T>
+quat<T> rotate_towards(const quat<T>& unit_from, const quat<T>& unit_to, T max_angle_rad) noexcept {
+    if (detail::has_nan(unit_from) || detail::has_nan(unit_to) || detail::is_nan(max_angle_rad))
+        return detail::nan_quat<T>();
+    const T angle = angle_between(unit_from, unit_to);
+    if (angle <= max_angle_rad || angle == T(0)) return unit_to;
+    if (max_angle_rad >= T(0)) return slerp(unit_from, unit_to, max_angle_rad / angle);
+    const T away = angle - max_angle_rad;  // the angle from `to` wanted, > angle
+    return slerp(unit_from, unit_to, T(1) - (away < detail::pi<T> ? away : detail::pi<T>) / angle);
+}
+
+/// One segment of the rotation spline: the orientation at time t between key q0 (time t0) and key
+/// q1 (time t1 > t0), shaped by the neighbouring keys prev (t_prev < t0) and next (t_next > t1).
+/// It is q0 exp(r(u)/2) with u = (t - t0) / (t1 - t0) and r a cubic Hermite curve in q0's tangent
+/// space from 0 to the shortest-arc rotation vector d of q0^-1 q1; the body angular velocity at each
+/// key is the non-uniform Catmull-Rom value (h_out v_in + h_in v_out) / (h_in + h_out) of the two
+/// adjacent arcs' constant velocities v = d / h, and the end tangent is mapped through the inverse
+/// right Jacobian of exp at d, so the angular velocity (not only the orientation) is continuous
+/// across keys: the spline is C1 in angular velocity, its angular acceleration jumps at keys.
+/// A neighbour whose time is not strictly outside [t0, t1] is ignored (pass q0, t0 as prev at the
+/// first segment and q1, t1 as next at the last): that key's velocity is the segment's own v.
+/// t <= t0 gives q0 and t >= t1 gives q1 exactly (no extrapolation; t0 == t1 never divides).
+/// Keys on one great arc at a constant angular speed give slerp, whatever the times. Inside a
+/// segment the sign follows q0 (the curve reaches ±q1); align key signs (dot >= 0 between
+/// neighbours) for a quaternion-continuous output. NaN in, NaN out.
+template <class T>
+quat<T> rotation_spline_segment(const quat<T>& unit_prev, T t_prev, const quat<T>& unit_q0, T t0,
+                                const quat<T>& unit_q1, T t1, const quat<T>& unit_next, T t_next, T t) noexcept {
+    if (detail::is_nan(t) || detail::is_nan(t0) || detail::is_nan(t1)) return detail::nan_quat<T>();
+    if (t <= t0) return unit_q0;
+    if (t >= t1) return unit_q1;
+    const T h = t1 - t0;
+    const vec3<T> d = to_rotation_vector(conjugate(unit_q0) * unit_q1);
+    const vec3<T> v = d / h;
+    const vec3<T> w0 = t_prev < t0 ? detail::key_velocity(detail::arc_velocity(unit_prev, unit_q0, t0 - t_prev),
+                                                          t0 - t_prev, v, h)
+                                   : v;
+    const vec3<T> w1 = t_next > t1 ? detail::key_velocity(v, h, detail::arc_velocity(unit_q1, unit_next, t_next - t1),
+                                                          t_next - t1)
+                                   : v;
+    // Tangents per unit u: r'(0) = h w0 (J_r(0) = I), r'(1) = h J_r(d)^-1 w1.
+    const vec3<T> m0 = w0 * h, m1 = detail::inverse_right_jacobian_times(d, w1) * h;
+    const T u = (t - t0) / h, u2 = u * u, u3 = u2 * u;
+    const T h10 = u3 - T(2) * u2 + u, h01 = T(3) * u2 - T(2) * u3, h11 = u3 - u2;
+    return unit_q0 * from_rotation_vector(m0 * h10 + d * h01 + m1 * h11);
+}
+
+/// The rotation spline through n keys (keys[i] at times[i], strictly increasing) at time t: the
+/// segment times[i] <= t < times[i + 1] (binary search) evaluated by rotation_spline_segment from
+/// keys i - 1 .. i + 2 where they exist. Passes through every key exactly, C1 in angular velocity,
+/// no heap. t before the first key gives keys[0], after the last keys[n - 1]; n = 1 gives keys[0];
+/// n = 0 gives the identity. Repeated times are keys that the search skips. NaN t gives NaN.
+template <class T>
+quat<T> rotation_spline(const quat<T>* unit_keys, const T* times, std::size_t n, T t) noexcept {
+    if (n == 0) return {};
+    if (detail::is_nan(t)) return detail::nan_quat<T>();
+    if (n == 1 || t <= times[0]) return unit_keys[0];
+    if (t >= times[n - 1]) return unit_keys[n - 1];
+    std::size_t lo = 0, hi = n - 1;  // times[lo] <= t < times[hi]
+    while (hi - lo > 1) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (times[mid] <= t) lo = mid; else hi = mid;
+    }
+    const std::size_t prev = lo > 0 ? lo - 1 : lo, next = hi + 1 < n ? hi + 1 : hi;
+    return rotation_spline_segment(unit_keys[prev], times[prev], unit_keys[lo], times[lo], unit_keys[hi],
+                                   times[hi], unit_keys[next], times[next], t);
 }
 
 }  // namespace hamilton

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "detail/config.hpp"
+#include "functions.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -307,6 +308,56 @@ swing_twist_parts<T> swing_twist(const quat<T>& q, const vec3<T>& axis) noexcept
     if (a == vec3<T>{}) return {q, quat<T>{}};
     const quat<T> twist = try_normalize(quat<T>{dot(vector(q), a) * a, q.w}).value_or(quat<T>{});
     return {q * conjugate(twist), twist};
+}
+
+/// The representative of q's rotation with w >= 0: q when w > 0, -q when w < 0; when w is ±0, the
+/// sign that makes the first nonzero of x, y, z positive. Zero components keep their sign bits as
+/// negation leaves them, so canonical(q) and canonical(-q) are bitwise identical for every q
+/// without NaN (w = -0 counts as w >= 0). The zero quaternion is returned as given; a NaN component
+/// gives a NaN quaternion.
+template <class T>
+constexpr quat<T> canonical(const quat<T>& q) noexcept {
+    if (detail::has_nan(q)) return detail::nan_quat<T>();
+    if (q.w > T(0)) return q;
+    if (q.w < T(0)) return -q;
+    const T first = q.x != T(0) ? q.x : q.y != T(0) ? q.y : q.z;
+    return first < T(0) ? -q : q;
+}
+
+/// The rotation by |v| radians about v / |v| (right-hand rule): (sin(|v|/2) v / |v|, cos(|v|/2)),
+/// the exponential map of rotations (scipy's from_rotvec). Any length; |v| > π wraps around.
+/// The zero vector gives the identity exactly; tiny |v| keeps full relative precision in x, y, z
+/// (no 0/0: sin(θ/2)/θ by its series below 2^(-digits/4)). NaN or infinite in, NaN out.
+template <class T>
+quat<T> from_rotation_vector(const vec3<T>& rotation_vector) noexcept {
+    const vec3<T>& v = rotation_vector;
+    if (detail::has_nan(v) || detail::is_inf(detail::max_abs(v.x, v.y, v.z))) return detail::nan_quat<T>();
+    const T theta = length(v);
+    const T h = theta / T(2);
+    // sin(θ/2)/θ = sinc(θ/2)/2 below θ = 1 (series near 0); above, sin(θ/2) / θ has no 0/0.
+    const T k = theta < T(1) ? detail::sinc(h) / T(2) : std::sin(h) / theta;
+    return {v * k, std::cos(h)};
+}
+
+/// The rotation vector angle · axis of q with the angle in [0, π] (the logarithm map; scipy's
+/// as_rotvec): 2 atan2(|(x, y, z)|, w) (x, y, z) / |(x, y, z)| of canonical(q), so q and -q give
+/// bitwise the same vector and a half turn (w = 0) points along canonical's positive first
+/// component. Any non-zero q (the scale cancels; an exact power-of-two rescaling keeps huge and
+/// tiny q accurate). Full relative precision for tiny angles: atan2(s, w) / s is 1 / w to rounding
+/// below s / w < 2^(-digits/2), so no acos, no 0/0 and no subnormal atan2. A q with zero vector
+/// part (identity, zero quaternion) gives the zero vector. NaN in, NaN out.
+template <class T>
+vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
+    if (detail::has_nan(q)) return detail::nan_vec3<T>();
+    const quat<T> c = canonical(q);
+    const quat<T> qs = c * detail::square_scale(detail::max_abs(c));
+    const vec3<T> v{qs.x, qs.y, qs.z};
+    const T s = length(v);
+    if (s == T(0)) return {};
+    // atan2(s, w) / s = (1 - (s/w)² / 3 + ...) / w: the correction is below ε once s/w < 2^(-digits/2).
+    const T k = s < qs.w * detail::pow2<T>(-std::numeric_limits<T>::digits / 2) ? T(2) / qs.w
+                                                                                 : T(2) * std::atan2(s, qs.w) / s;
+    return v * k;
 }
 
 }  // namespace hamilton
