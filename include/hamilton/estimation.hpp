@@ -18,14 +18,14 @@ namespace hamilton {
 
 /// The weighted mean orientation of q[0..n) (Markley et al. 2007, as scipy's Rotation.mean): the unit
 /// eigenvector of the largest eigenvalue of M = Σ wᵢ qᵢ qᵢᵀ, which maximizes Σ wᵢ (qᵢ · q)², so each
-/// qᵢ may have either sign. weights may be null (all 1); weights must be >= 0 and finite: a negative,
+/// qᵢ may have either sign. weights may be null or nullptr (all 1); weights must be >= 0 and finite: a negative,
 /// infinite or NaN weight gives a NaN quaternion. qᵢ should be unit: a non-unit qᵢ counts with
 /// weight wᵢ |qᵢ|² (a zero qᵢ not at all). n = 0 or all-zero weights give the identity. When the
 /// largest eigenvalue is not unique (to 2^(-digits/2) of M's largest entry, e.g. two rotations a
 /// half turn apart with equal weights), every unit vector of its eigenspace is a mean; the one
 /// nearest the identity is returned. The result is canonical() (w >= 0). NaN in, NaN out.
 template <class T>
-quat<T> average_rotation(const quat<T>* q, const T* weights_or_null, std::size_t n) noexcept {
+quat<T> average_rotation(const quat<T>* q, const detail::non_deduced_t<T>* weights_or_null, std::size_t n) noexcept {
     const T ws = detail::weight_scale(weights_or_null, n);
     if (detail::is_nan(ws)) return detail::nan_quat<T>();
     T m[4][4] = {};
@@ -57,7 +57,8 @@ struct alignment {
 /// shortest arc from b to a, as scipy returns for a single pair. A zero vector only adds its
 /// length² to the rssd. Non-finite vectors give NaN.
 template <class T>
-alignment<T> align_vectors(const vec3<T>* a, const vec3<T>* b, const T* weights_or_null, std::size_t n) noexcept {
+alignment<T> align_vectors(const vec3<T>* a, const vec3<T>* b, const detail::non_deduced_t<T>* weights_or_null,
+                           std::size_t n) noexcept {
     const T ws = detail::weight_scale(weights_or_null, n);
     if (detail::is_nan(ws)) return {detail::nan_quat<T>(), detail::quiet_nan<T>()};
     // s[i][j] = Σ w b_i a_j (Horn's S_xy, with b the "left" and a the "right" point set).

@@ -14,6 +14,15 @@
 
 namespace hamilton::detail {
 
+// T in a non-deduced context, so a weights argument of nullptr (or of another pointer type that
+// converts) does not take part in deducing T (C++20's std::type_identity_t).
+template <class T>
+struct non_deduced {
+    using type = T;
+};
+template <class T>
+using non_deduced_t = typename non_deduced<T>::type;
+
 // The power of two that brings the largest weight into [1/2, 1) (1 for null or all-zero weights), or
 // NaN when a weight is negative, infinite or NaN. Weights only matter relatively, so the exact
 // rescaling keeps huge weights from overflowing the sums.
