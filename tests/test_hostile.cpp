@@ -698,3 +698,182 @@ TEMPLATE_TEST_CASE("hostile values: euler.hpp", "[hostile][euler]", HAMILTON_ALL
 TEMPLATE_TEST_CASE("hostile values: frames.hpp, batch.hpp, io.hpp", "[hostile][frames][batch][io]", HAMILTON_ALL_REAL_TYPES) {
     check(frames_batch_io_table<TestType>());
 }
+
+// ---------------------------------------------------------------------------------------------
+// Rotation vectors, canonical (rotation.hpp); angular velocity, rotate_towards, the rotation spline
+// (interpolation.hpp); average_rotation, align_vectors (estimation.hpp); try_decompose_trs
+// (decompose.hpp).
+#include <hamilton/decompose.hpp>
+#include <hamilton/estimation.hpp>
+
+namespace {
+
+template <class T>
+table<T> motion_estimation_table() {
+    using H = h<T>;
+    using Q = quat<T>;
+    using V = vec3<T>;
+    using L = long double;
+    table<T> t;
+    const Q a = normalize(Q{1, 2, 3, 4}), nan_x{H::nan, 0, 0, 1}, one{}, zero{0, 0, 0, 0};
+    const V vnan{H::nan, 0, 0}, vinf{H::inf, 0, 0}, vzero{};
+
+    // Rotation vectors.
+    t.is("from_rotation_vector(0) = identity", from_rotation_vector(vzero), one, true);
+    t.is("from_rotation_vector(-0) = identity", from_rotation_vector(V{H::nz, H::nz, H::nz}), Q{H::nz, H::nz, H::nz, 1}, true);
+    t.all_nan("from_rotation_vector(nan)", from_rotation_vector(vnan));
+    t.all_nan("from_rotation_vector(inf)", from_rotation_vector(vinf));
+    t.near("from_rotation_vector((den, 0, 0)) = (den/2, 0, 0, 1)", from_rotation_vector(V{4 * H::den, 0, 0}),
+           quat<L>{2 * static_cast<L>(H::den), 0, 0, 1}, 1);
+    {
+        // |v| = max: finite, a unit quaternion (the angle wraps).
+        const Q q = from_rotation_vector(V{H::max, 0, 0});
+        t.that("from_rotation_vector((max, 0, 0)) is unit", q, "finite, |q| = 1 within 4 eps",
+               finite(q) && std::fabs(length(q) - T(1)) <= 4 * std::numeric_limits<T>::epsilon());
+    }
+    t.is("to_rotation_vector(identity) = 0", to_rotation_vector(one), vzero, true);
+    t.is("to_rotation_vector(zero quaternion) = 0", to_rotation_vector(zero), vzero, true);
+    t.is("to_rotation_vector(-identity) = 0", to_rotation_vector(-one), vzero);
+    t.all_nan("to_rotation_vector(nan)", to_rotation_vector(nan_x));
+    t.is("to_rotation_vector(-i) = (pi, 0, 0) (half turn: canonical sign)", to_rotation_vector(Q{-1, 0, 0, 0}),
+         V{detail::pi<T>, 0, 0});
+    t.near("to_rotation_vector(max4) = to_rotation_vector(normalize(max4))", to_rotation_vector(Q{H::max, H::max, H::max, H::max}),
+           vec3<L>(to_rotation_vector(normalize(Q{1, 1, 1, 1}))), 4);
+    t.near("to_rotation_vector((den, 0, 0, 1)) = (2 den, 0, 0)", to_rotation_vector(Q{H::den, 0, 0, 1}),
+           vec3<L>{2 * static_cast<L>(H::den), 0, 0}, 0.5);
+    t.near("to_rotation_vector((den, 0, 0, min)) = (pi, 0, 0) (w tiny, not zero)", to_rotation_vector(Q{H::min, 0, 0, H::den}),
+           vec3<L>{detail::pi<L>, 0, 0}, 2);
+    t.near("to_rotation_vector((inf, 0, 0, 1)) = (pi, 0, 0) (the direction's half turn)",
+           to_rotation_vector(Q{H::inf, 0, 0, 1}), vec3<L>{detail::pi<L>, 0, 0}, 1);
+    t.near("to_rotation_vector((-inf, 0, 0, inf)) = (-pi/2, 0, 0)", to_rotation_vector(Q{-H::inf, 0, 0, H::inf}),
+           vec3<L>{-detail::pi<L> / 2, 0, 0}, 1);
+
+    // canonical.
+    t.is("canonical(-identity) = identity", canonical(-one), one, true);
+    t.is("canonical((0, -1, 0, -0)) = (-0, 1, -0, 0)", canonical(Q{0, -1, 0, H::nz}), Q{H::nz, 1, H::nz, 0}, true);
+    t.is("canonical(zero) = zero", canonical(zero), zero, true);
+    t.all_nan("canonical(nan)", canonical(nan_x));
+    t.is("canonical((-inf, 0, 0, 0)) = (inf, -0, -0, -0)", canonical(Q{-H::inf, 0, 0, 0}), Q{H::inf, H::nz, H::nz, H::nz}, true);
+
+    // Angular velocity.
+    t.is("world_angular_velocity(a, a, 0) = 0", world_angular_velocity(a, a, T(0)), vzero, true);
+    t.is("world_angular_velocity(a, b, 0) = 0 (dt = 0)", world_angular_velocity(a, one, T(0)), vzero, true);
+    t.is("local_angular_velocity(a, b, -0) = 0", local_angular_velocity(a, one, H::nz), vzero, true);
+    t.all_nan("world_angular_velocity(a, nan, 1)", world_angular_velocity(a, nan_x, T(1)));
+    t.all_nan("local_angular_velocity(a, a, nan)", local_angular_velocity(a, a, H::nan));
+    t.is("world_angular_velocity(a, b, inf) = 0", world_angular_velocity(a, one, H::inf), vzero);
+    t.that("world_angular_velocity(a, -a, 1) = 0 (the same orientation)", world_angular_velocity(a, -a, T(1)),
+           "length <= 4 eps", length(world_angular_velocity(a, -a, T(1))) <= 4 * std::numeric_limits<T>::epsilon());
+    {
+        const V w = world_angular_velocity(one, Q{0, 0, 1, 0}, H::den);  // a half turn in the smallest time
+        t.that("world_angular_velocity(1, k, den) overflows to inf", w, "(0, 0, +inf)", w.z == H::inf && w.x == T(0));
+    }
+
+    // rotate_towards.
+    t.is("rotate_towards(a, b, inf) = b", rotate_towards(one, a, H::inf), a, true);
+    t.is("rotate_towards(a, a, -1) = a", rotate_towards(a, a, T(-1)), a, true);
+    t.is("rotate_towards(a, b, 0) = a (no step)", rotate_towards(one, a, T(0)), slerp(one, a, T(0)), true);
+    t.all_nan("rotate_towards(a, b, nan)", rotate_towards(one, a, H::nan));
+    t.all_nan("rotate_towards(nan, b, 1)", rotate_towards(nan_x, a, T(1)));
+    t.near("rotate_towards(1, a, -inf) is pi from a", angle_between(rotate_towards(one, a, -H::inf), a), detail::pi<L>, 8);
+
+    // Rotation spline.
+    {
+        const Q keys[3] = {one, a, Q{0, 0, 1, 0}};
+        const T times[3] = {0, 1, 2}, dup[3] = {0, 1, 1};
+        t.is("rotation_spline(n = 0) = identity", rotation_spline(keys, times, 0, T(0.5)), one, true);
+        t.is("rotation_spline(t = -inf) = first key", rotation_spline(keys, times, 3, -H::inf), one, true);
+        t.is("rotation_spline(t = +inf) = last key", rotation_spline(keys, times, 3, H::inf), keys[2], true);
+        t.all_nan("rotation_spline(t = nan)", rotation_spline(keys, times, 3, H::nan));
+        t.is("rotation_spline(repeated time) = the later key at it", rotation_spline(keys, dup, 3, T(1)), keys[2], true);
+        const Q nk[3] = {one, nan_x, a};
+        t.all_nan("rotation_spline(nan key)", rotation_spline(nk, times, 3, T(0.5)));
+    }
+
+    // average_rotation.
+    {
+        const Q qs[3] = {a, -a, zero};
+        const T w_neg[3] = {1, -1, 1}, w_nan[3] = {1, H::nan, 1}, w_inf[3] = {1, H::inf, 1}, w_zero[3] = {0, 0, 0},
+                w_max[3] = {H::max, H::max, H::max}, w_den[3] = {H::den, H::den, 0};
+        t.is("average_rotation(n = 0) = identity", average_rotation(qs, nullptr, 0), one, true);
+        t.is("average_rotation(zero weights) = identity", average_rotation(qs, w_zero, 3), one, true);
+        t.all_nan("average_rotation(negative weight)", average_rotation(qs, w_neg, 3));
+        t.all_nan("average_rotation(nan weight)", average_rotation(qs, w_nan, 3));
+        t.all_nan("average_rotation(inf weight)", average_rotation(qs, w_inf, 3));
+        t.near("average_rotation(a, -a, 0) = canonical(a)", average_rotation(qs, nullptr, 3), quat<L>(canonical(a)), 4);
+        t.near("average_rotation(weights max) = canonical(a)", average_rotation(qs, w_max, 3), quat<L>(canonical(a)), 4);
+        t.near("average_rotation(weights den) = canonical(a)", average_rotation(qs, w_den, 3), quat<L>(canonical(a)), 4);
+        const Q big[2] = {a * H::max, a};
+        t.all_nan("average_rotation(|q| = 2 max: M overflows)", average_rotation(big, nullptr, 2));
+        const Q with_nan[2] = {a, nan_x};
+        t.all_nan("average_rotation(nan sample)", average_rotation(with_nan, nullptr, 2));
+    }
+
+    // align_vectors.
+    {
+        const V x{1, 0, 0}, y{0, 1, 0};
+        const V av[2] = {x, y}, bv[2] = {y, V{-1, 0, 0}};
+        const T w_neg[2] = {1, -1}, w_zero[2] = {0, 0};
+        const alignment<T> r0 = align_vectors(av, bv, nullptr, 0);
+        t.is("align_vectors(n = 0) = identity", r0.rotation, one, true);
+        t.is("align_vectors(n = 0).rssd = 0", r0.rssd, T(0));
+        t.is("align_vectors(zero weights) = identity", align_vectors(av, bv, w_zero, 2).rotation, one, true);
+        t.all_nan("align_vectors(negative weight)", align_vectors(av, bv, w_neg, 2).rotation);
+        t.is("align_vectors(negative weight).rssd = nan", align_vectors(av, bv, w_neg, 2).rssd, H::nan);
+        const V zs[2] = {vzero, vzero};
+        t.is("align_vectors(zero vectors) = identity", align_vectors(zs, bv, nullptr, 2).rotation, one, true);
+        t.near("align_vectors(zero vectors).rssd = sqrt(sum |b|^2)", align_vectors(zs, bv, nullptr, 2).rssd,
+               std::sqrt(2.0L), 1);
+        const V nv[2] = {x, vnan}, iv[2] = {x, vinf};
+        t.all_nan("align_vectors(nan vector)", align_vectors(nv, bv, nullptr, 2).rotation);
+        t.all_nan("align_vectors(inf vector)", align_vectors(iv, bv, nullptr, 2).rotation);
+        // x -> y and y -> -x (b to a: y -> x, -x -> y): the quarter turn about -z, exactly determined.
+        t.near("align_vectors(quarter turn about -z)", align_vectors(av, bv, nullptr, 2).rotation,
+               quat<L>{0, 0, -std::sqrt(0.5L), std::sqrt(0.5L)}, 8);
+        const V tiny[2] = {x * (4096 * H::den), y * (4096 * H::den)}, tinyb[2] = {y * (4096 * H::den), V{-1, 0, 0} * (4096 * H::den)};
+        t.is("align_vectors(subnormal vectors: products underflow) = identity", align_vectors(tiny, tinyb, nullptr, 2).rotation, one);
+    }
+
+    // try_decompose_trs.
+    {
+        mat4<T> m;
+        t.that("try_decompose_trs(identity)", Q{}, "T 0, R identity, S 1",
+               try_decompose_trs(m) && try_decompose_trs(m)->rotation == one && try_decompose_trs(m)->scale == V{1, 1, 1});
+        for (T bad : {H::nan, H::inf, -H::inf}) {
+            m = mat4<T>{};
+            m(0, 3) = bad;
+            t.that("try_decompose_trs(non-finite translation) = nullopt", bad, "nullopt", !try_decompose_trs(m));
+        }
+        m = mat4<T>{};
+        m(3, 3) = H::nz;
+        t.that("try_decompose_trs(m33 = -0) = nullopt", m(3, 3), "nullopt", !try_decompose_trs(m));
+        m = mat4<T>{};
+        m(3, 0) = H::den;
+        t.that("try_decompose_trs(bottom row den 0 0 1) = nullopt", m(3, 0), "nullopt", !try_decompose_trs(m));
+        m = mat4<T>{};
+        m(0, 0) = m(1, 1) = m(2, 2) = H::den;
+        t.that("try_decompose_trs(scale den) = scale den", m(0, 0), "scale (den, den, den), R identity",
+               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::den, H::den, H::den} &&
+                   try_decompose_trs(m)->rotation == one);
+        m = mat4<T>{};
+        m(0, 0) = m(1, 1) = m(2, 2) = H::max;
+        t.that("try_decompose_trs(scale max) = scale max", m(0, 0), "scale (max, max, max)",
+               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::max, H::max, H::max});
+        m = mat4<T>{};
+        m(0, 0) = T(0);
+        t.that("try_decompose_trs(zero column) = nullopt", m(0, 0), "nullopt", !try_decompose_trs(m));
+        m = mat4<T>{};
+        m(0, 0) = T(-1);
+        t.that("try_decompose_trs(mirror x) = scale (-1, 1, 1), R identity", m(0, 0), "scale (-1, 1, 1)",
+               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{-1, 1, 1} && try_decompose_trs(m)->rotation == one);
+        t.that("try_decompose_trs(m, nan tolerance) = nullopt", m(0, 0), "nullopt", !try_decompose_trs(mat4<T>{}, H::nan));
+    }
+    return t;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("hostile values: rotation vectors, motion, estimation, decomposition", "[hostile][motion][estimation]",
+                   HAMILTON_ALL_REAL_TYPES) {
+    check(motion_estimation_table<TestType>());
+}

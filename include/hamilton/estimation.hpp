@@ -26,11 +26,11 @@ namespace hamilton {
 /// nearest the identity is returned. The result is canonical() (w >= 0). NaN in, NaN out.
 template <class T>
 quat<T> average_rotation(const quat<T>* q, const detail::non_deduced_t<T>* weights_or_null, std::size_t n) noexcept {
-    const T ws = detail::weight_scale(weights_or_null, n);
-    if (detail::is_nan(ws)) return detail::nan_quat<T>();
+    const detail::weight_scaling<T> ws = detail::weight_scale(weights_or_null, n);
+    if (detail::is_nan(ws.a)) return detail::nan_quat<T>();
     T m[4][4] = {};
     for (std::size_t i = 0; i < n; ++i) {
-        const T w = weights_or_null ? weights_or_null[i] * ws : T(1);
+        const T w = weights_or_null ? ws(weights_or_null[i]) : T(1);
         const T c[4] = {q[i].w, q[i].x, q[i].y, q[i].z};
         for (std::size_t r = 0; r < 4; ++r)
             for (std::size_t k = r; k < 4; ++k) m[r][k] += w * c[r] * c[k];
@@ -59,12 +59,12 @@ struct alignment {
 template <class T>
 alignment<T> align_vectors(const vec3<T>* a, const vec3<T>* b, const detail::non_deduced_t<T>* weights_or_null,
                            std::size_t n) noexcept {
-    const T ws = detail::weight_scale(weights_or_null, n);
-    if (detail::is_nan(ws)) return {detail::nan_quat<T>(), detail::quiet_nan<T>()};
+    const detail::weight_scaling<T> ws = detail::weight_scale(weights_or_null, n);
+    if (detail::is_nan(ws.a)) return {detail::nan_quat<T>(), detail::quiet_nan<T>()};
     // s[i][j] = Σ w b_i a_j (Horn's S_xy, with b the "left" and a the "right" point set).
     T s[3][3] = {};
     for (std::size_t k = 0; k < n; ++k) {
-        const T w = weights_or_null ? weights_or_null[k] * ws : T(1);
+        const T w = weights_or_null ? ws(weights_or_null[k]) : T(1);
         const T bb[3] = {b[k].x * w, b[k].y * w, b[k].z * w}, aa[3] = {a[k].x, a[k].y, a[k].z};
         for (std::size_t i = 0; i < 3; ++i)
             for (std::size_t j = 0; j < 3; ++j) s[i][j] += bb[i] * aa[j];

@@ -345,11 +345,12 @@ quat<T> from_rotation_vector(const vec3<T>& rotation_vector) noexcept {
 /// component. Any non-zero q (the scale cancels; an exact power-of-two rescaling keeps huge and
 /// tiny q accurate). Full relative precision for tiny angles: atan2(s, w) / s is 1 / w to rounding
 /// below s / w < 2^(-digits/2), so no acos, no 0/0 and no subnormal atan2. A q with zero vector
-/// part (identity, zero quaternion) gives the zero vector. NaN in, NaN out.
+/// part (identity, zero quaternion) gives the zero vector; infinite components give the rotation of
+/// their direction (as try_normalize), e.g. (inf, 0, 0, 1) the half turn (π, 0, 0). NaN in, NaN out.
 template <class T>
 vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_vec3<T>();
-    const quat<T> c = canonical(q);
+    const quat<T> c = canonical(detail::is_inf(detail::max_abs(q)) ? *try_normalize(q) : q);
     const quat<T> qs = c * detail::square_scale(detail::max_abs(c));
     const vec3<T> v{qs.x, qs.y, qs.z};
     const T s = length(v);

@@ -23,19 +23,27 @@ struct non_deduced {
 template <class T>
 using non_deduced_t = typename non_deduced<T>::type;
 
-// The power of two that brings the largest weight into [1/2, 1) (1 for null or all-zero weights), or
-// NaN when a weight is negative, infinite or NaN. Weights only matter relatively, so the exact
-// rescaling keeps huge weights from overflowing the sums.
+// Two powers of two whose product brings the largest weight into [1/2, 1) (1 and 1 for null or
+// all-zero weights), or NaN when a weight is negative, infinite or NaN. Weights only matter
+// relatively, so the exact rescaling keeps huge weights from overflowing the sums and subnormal
+// ones from underflowing; two factors, because 2^-ilogb of a subnormal weight is itself out of range.
 template <class T>
-T weight_scale(const T* weights, std::size_t n) noexcept {
-    if (weights == nullptr) return T(1);
+struct weight_scaling {
+    T a, b;
+    constexpr T operator()(T w) const noexcept { return w * a * b; }
+};
+template <class T>
+weight_scaling<T> weight_scale(const T* weights, std::size_t n) noexcept {
+    if (weights == nullptr) return {T(1), T(1)};
     T m(0);
     for (std::size_t i = 0; i < n; ++i) {
         const T w = weights[i];
-        if (!(w >= T(0)) || is_inf(w)) return quiet_nan<T>();
+        if (!(w >= T(0)) || is_inf(w)) return {quiet_nan<T>(), quiet_nan<T>()};
         if (w > m) m = w;
     }
-    return m > T(0) ? std::ldexp(T(1), -(std::ilogb(m) + 1)) : T(1);
+    if (!(m > T(0))) return {T(1), T(1)};
+    const int e = -(std::ilogb(m) + 1);
+    return {std::ldexp(T(1), e / 2), std::ldexp(T(1), e - e / 2)};
 }
 
 // The relative gap below which two eigenvalues of the estimation matrices count as tied:
