@@ -83,6 +83,8 @@ TEMPLATE_TEST_CASE("try_decompose_trs recovers T, R and S, reflections in scale.
     REQUIRE(d);
     CHECK(d->scale == vec3<T>{-1, 1, 1});
     CHECK(rotation_distance(d->rotation, quat<T>{0, 1, 0, 0}) <= 4 * eps<T>);
+    // to_mat4(trs) is constexpr: the default trs is the identity matrix.
+    STATIC_REQUIRE(to_mat4(trs<T>{}) == mat4<T>{});
     // The identity and a pure translation.
     CHECK(try_decompose_trs(mat4<T>{})->rotation == quat<T>{});
     CHECK(try_decompose_trs(mat4<T>(mat3<T>{}, vec3<T>{1, 2, 3}))->translation == vec3<T>{1, 2, 3});
