@@ -762,8 +762,8 @@ table<T> motion_estimation_table() {
     t.all_nan("world_angular_velocity(a, nan, 1)", world_angular_velocity(a, nan_x, T(1)));
     t.all_nan("local_angular_velocity(a, a, nan)", local_angular_velocity(a, a, H::nan));
     t.is("world_angular_velocity(a, b, inf) = 0", world_angular_velocity(a, one, H::inf), vzero);
-    t.that("world_angular_velocity(a, -a, 1) = 0 (the same orientation)", world_angular_velocity(a, -a, T(1)),
-           "length <= 4 eps", length(world_angular_velocity(a, -a, T(1))) <= 4 * std::numeric_limits<T>::epsilon());
+    t.is("world_angular_velocity(a, -a, 1) = 0 (the same orientation)", world_angular_velocity(a, -a, T(1)), vzero);
+    t.is("local_angular_velocity(a, -a, 1) = 0", local_angular_velocity(a, -a, T(1)), vzero);
     {
         const V w = world_angular_velocity(one, Q{0, 0, 1, 0}, H::den);  // a half turn in the smallest time
         t.that("world_angular_velocity(1, k, den) overflows to inf", w, "(0, 0, +inf)", w.z == H::inf && w.x == T(0));

@@ -195,8 +195,12 @@ TEMPLATE_TEST_CASE("world/local angular velocity invert the integrators", "[moti
     // Defined degenerate results.
     const quat<T> q = from_axis_angle(vec3<T>{1, 2, 3}, T(0.4));
     CHECK(world_angular_velocity(q, q, T(0.1)) == vec3<T>{});
-    CHECK(length(world_angular_velocity(q, -q, T(0.1))) <= 4 * eps<T> / T(0.1));
-    CHECK(length(local_angular_velocity(q, -q, T(0.1))) <= 4 * eps<T> / T(0.1));
+    CHECK(local_angular_velocity(q, q, T(0.1)) == vec3<T>{});
+    CHECK(world_angular_velocity(q, -q, T(0.1)) == vec3<T>{});
+    CHECK(local_angular_velocity(q, -q, T(0.1)) == vec3<T>{});
+    // Nearly -q0 (one ulp off): zero to rounding.
+    const quat<T> near_neg{-q.x, -q.y, -q.z, std::nextafter(-q.w, T(0))};
+    CHECK(length(world_angular_velocity(q, near_neg, T(0.1))) <= 4 * eps<T> / T(0.1));
     CHECK(world_angular_velocity(q, quat<T>{}, T(0)) == vec3<T>{});
     CHECK(local_angular_velocity(q, quat<T>{}, T(0)) == vec3<T>{});
     // A quarter turn about z in 2 s is 0.25 π rad/s about z, in both frames when q0 = identity.

@@ -177,13 +177,13 @@ quat<T> random_rotation(Generator& gen) noexcept {
 
 /// The constant world-frame angular velocity (rad/s) that takes unit q0 to unit q1 in time dt along
 /// the shortest arc: to_rotation_vector(q1 q0^-1) / dt, so |ω dt| <= π and
-/// integrate_world_angular_velocity(q0, ω, dt) ≡ q1. q1 ≡ -q0 (the same orientation) gives zero,
-/// as q1 = q0 does; dt = 0 gives the zero vector (no motion can be inferred); dt < 0 is allowed
-/// (time runs back). NaN in, NaN out.
+/// integrate_world_angular_velocity(q0, ω, dt) ≡ q1. q1 == q0 or q1 == -q0 (the same orientation)
+/// gives exactly zero, whatever FMA contraction does to the product; dt = 0 gives the zero vector
+/// (no motion can be inferred); dt < 0 is allowed (time runs back). NaN in, NaN out.
 template <class T>
 vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
-    if (dt == T(0)) return {};
+    if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(unit_q1 * conjugate(unit_q0)) / dt;
 }
 
@@ -193,7 +193,7 @@ vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T
 template <class T>
 vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
-    if (dt == T(0)) return {};
+    if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(conjugate(unit_q0) * unit_q1) / dt;
 }
 

@@ -27,6 +27,8 @@
 #include <vector>
 
 #include <hamilton/batch.hpp>
+#include <hamilton/decompose.hpp>
+#include <hamilton/estimation.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/hamilton.hpp>
 #include <hamilton/interpolation.hpp>
@@ -131,6 +133,23 @@ constexpr bound_row bounds[] = {
     {"from_euler(to_euler(q))",                 "near gimbal lock",    6, 6, 6},
     {"to_euler: middle angle",                  "near gimbal lock",    6, 6, 6},
     {"batch rotate (AoS, 64 points)",           "unit",                6, 6, 6},
+    // Rotation vectors, motion, estimation and decomposition (rotation.hpp, interpolation.hpp,
+    // estimation.hpp, decompose.hpp).
+    {"from_rotation_vector",                    "angle in [0, pi]",            0, 0, 0},
+    {"from_rotation_vector",                    "tiny angle",          0, 0, 0},
+    {"from_rotation_vector",                    "near pi",             0, 0, 0},
+    {"to_rotation_vector",                      "angle in [0, pi]",            0, 0, 0},
+    {"to_rotation_vector",                      "tiny angle",          0, 0, 0},
+    {"to_rotation_vector",                      "near pi",             0, 0, 0},
+    {"world_angular_velocity",                  "0.1 to 3.1 rad apart",            0, 0, 0},
+    {"local_angular_velocity",                  "0.1 to 3.1 rad apart",            0, 0, 0},
+    {"rotate_towards",                          "unit",                0, 0, 0},
+    {"rotation_spline",                         "uneven keys",            0, 0, 0},
+    {"average_rotation",                        "clustered",           0, 0, 0},
+    {"align_vectors",                           "clustered",           0, 0, 0},
+    {"align_vectors: rssd",                     "clustered",           0, 0, 0},
+    {"try_decompose_trs: rotation",             "TRS",                 0, 0, 0},
+    {"try_decompose_trs: scale",                "TRS",                 0, 0, 0},
     // Drift (run_drift): max | |q| - 1 | over 10^6 compositions, deterministic per type.
     {"drift: normalize every step",             "1e6 steps",           2, 3, 3},
     {"drift: normalize every 1000",             "1e6 steps",           384, 256, 256},
@@ -161,6 +180,21 @@ constexpr const char* domain_legend[][2] = {
                          "(-pi, pi], middle angle 10^u rad (u in [-10, -3]) from its lock value "
                          "(+-pi/2, or 0 and pi for proper Euler orders); the quaternion built in long "
                          "double and rounded to T"},
+    {"angle in [0, pi]", "rotation vectors: a random axis times an angle uniform in [0, pi] (for "
+                         "to_rotation_vector the rotation by it, rounded to T, either sign)"},
+    {"0.1 to 3.1 rad apart", "angular velocity: q0 random unit, q1 = q0 turned by 0.1 .. 3.1 rad about a "
+                             "random axis (in long double, rounded to T), dt = 1/60; ulps of |omega|"},
+    {"uneven keys", "rotation_spline: 4 keys, each the previous turned by 0 .. 1.5 rad, durations 0.05 .. 2, "
+                    "t uniform in the middle segment; reference: the same templates in long double "
+                    "(rounding only; no long double row, whose reference type hamilton cannot instantiate)"},
+    {"TRS", "try_decompose_trs: T R S with R random unit and scales 10^[-3, 3] of either sign, composed in the "
+            "reference type and rounded to T; rotation compared as matrices (ulps of 1), |scale| relative"},
+    {"clustered", "average_rotation: 3 to 40 unit samples a random centre turned by rotation vectors "
+                  "with components uniform in [-0.3, 0.3], random signs, weights uniform in [0.1, 2]; "
+                  "align_vectors: 3 to 40 pairs, b uniform in [-2, 2]^3, a = R b (in the reference type) plus "
+                  "noise uniform in [-0.05, 0.05]^3, rounded to T; the reference is the dominant eigenvector "
+                  "of the same 4x4 matrix summed in the reference type (powers of the shifted matrix); rssd in "
+                  "ulps of sqrt(sum |a_i|^2)"},
     {"1e6 steps", "q <- q * step 10^6 times, the steps cycling through 4096 random rotations by "
                   "10^-3 rad (unit quaternions rounded to T); the error is max | |q| - 1 | over the run, "
                   "before any renormalization, in ulps"},
@@ -364,6 +398,7 @@ struct runner {
         euler();
         batch();
         drift();
+        motion_estimation();
     }
 
     void core() {
@@ -781,6 +816,156 @@ struct runner {
                 e = std::max(e, err(out[i], rotate(widen<R>(q), widen<R>(in[i])), length(widen<R>(in[i]))));
             return e;
         });
+    }
+
+    void motion_estimation() {
+        auto rv_cases = [&](const char* domain, auto angle_of) {
+            run("from_rotation_vector", domain, [angle_of](rng& g) {
+                const vec3<T> v(random_axis<T>(g) * angle_of(g));
+                return err(from_rotation_vector(v), from_rotation_vector(widen<R>(v)));
+            });
+            run("to_rotation_vector", domain, [angle_of](rng& g) {
+                const quat<T> q = rotation_by<T>(g, angle_of(g));
+                const quat<T> s = g() & 1 ? -q : q;
+                return err(to_rotation_vector(s), to_rotation_vector(widen<R>(s)));
+            });
+        };
+        rv_cases("angle in [0, pi]", [](rng& g) { return uniform(g, 0, detail::pi<long double>); });
+        rv_cases("tiny angle", [](rng& g) { return tiny_angle(g); });
+        rv_cases("near pi", [](rng& g) { return near_pi_angle(g); });
+        // Angular velocities: error in ulps of |ω| (the relative rotation is at least 0.1 rad).
+        auto velocity_case = [](bool world) {
+            return [world](rng& g) {
+                const quat<T> q0 = unit_q<T>(g);
+                const quat<T> q1(quat<long double>(q0) * from_axis_angle(random_axis<T>(g), uniform(g, 0.1L, 3.1L)));
+                const T dt = T(1) / T(60);
+                const rq<R> a = widen<R>(q0), b = widen<R>(q1);
+                const rv<R> want = to_rotation_vector(world ? b * conjugate(a) : conjugate(a) * b) * (R(1) / R(dt));
+                return err(world ? world_angular_velocity(q0, q1, dt) : local_angular_velocity(q0, q1, dt), want);
+            };
+        };
+        run("world_angular_velocity", "0.1 to 3.1 rad apart", velocity_case(true));
+        run("local_angular_velocity", "0.1 to 3.1 rad apart", velocity_case(false));
+        run("rotate_towards", "unit", [](rng& g) {
+            const quat<T> a = unit_q<T>(g), b = unit_q<T>(g);
+            const T step = static_cast<T>(uniform(g, 0, 1)) * angle_between(a, b);
+            const rq<R> wa = widen<R>(a), wb = widen<R>(b);
+            return err(rotate_towards(a, b, step), slerp(wa, wb, R(step) / angle_between(wa, wb), true));
+        });
+        if constexpr (!std::is_same_v<T, long double>) {
+            // The spline evaluated in long double by the same templates: rounding only (R = long double).
+            run("rotation_spline", "uneven keys", [](rng& g) {
+                quat<T> keys[4];
+                T times[4];
+                quat<long double> lkeys[4];
+                long double ltimes[4];
+                long double t = 0;
+                for (int i = 0; i < 4; ++i) {
+                    keys[i] = i == 0 ? unit_q<T>(g) : quat<T>(quat<long double>(keys[i - 1]) *
+                                                              from_axis_angle(random_axis<T>(g), uniform(g, 0, 1.5L)));
+                    times[i] = static_cast<T>(t);
+                    lkeys[i] = quat<long double>(keys[i]);
+                    ltimes[i] = times[i];
+                    t += uniform(g, 0.05L, 2);
+                }
+                const T at = static_cast<T>(uniform(g, ltimes[1], ltimes[2]));
+                const quat<long double> want = rotation_spline(lkeys, ltimes, 4, static_cast<long double>(at));
+                return err(rotation_spline(keys, times, 4, at), widen<R>(want));
+            });
+        }
+        run("average_rotation", "clustered", [](rng& g) {
+            const quat<long double> centre = unit_q<long double>(g);
+            const std::size_t n = 3 + static_cast<std::size_t>(g() % 38);
+            quat<T> qs[40];
+            T w[40];
+            R m[4][4] = {};
+            for (std::size_t i = 0; i < n; ++i) {
+                const vec3<long double> v{uniform(g, -0.3L, 0.3L), uniform(g, -0.3L, 0.3L), uniform(g, -0.3L, 0.3L)};
+                qs[i] = quat<T>(centre * from_axis_angle(v, length(v)) * (g() & 1 ? -1.0L : 1.0L));
+                w[i] = static_cast<T>(uniform(g, 0.1L, 2));
+                const R c[4] = {R(qs[i].w), R(qs[i].x), R(qs[i].y), R(qs[i].z)};
+                for (int r = 0; r < 4; ++r)
+                    for (int k = 0; k < 4; ++k) m[r][k] += R(w[i]) * c[r] * c[k];
+            }
+            const quat<T> got = average_rotation(qs, w, n);
+            return err_either_sign(got, dominant_eigenvector(m, widen<R>(got)));
+        });
+        auto align_case = [](bool rssd) {
+            return [rssd](rng& g) {
+                const rq<R> truth = widen<R>(quat<long double>(unit_q<long double>(g)));
+                const std::size_t n = 3 + static_cast<std::size_t>(g() % 38);
+                vec3<T> a[40], b[40];
+                R s[3][3] = {};
+                for (std::size_t i = 0; i < n; ++i) {
+                    b[i] = random_vec<T>(g, 2);
+                    const rv<R> rb = rotate(truth, widen<R>(b[i]));
+                    a[i] = vec3<T>(static_cast<T>(static_cast<long double>(rb.x) + uniform(g, -0.05L, 0.05L)),
+                                   static_cast<T>(static_cast<long double>(rb.y) + uniform(g, -0.05L, 0.05L)),
+                                   static_cast<T>(static_cast<long double>(rb.z) + uniform(g, -0.05L, 0.05L)));
+                    const R bv[3] = {R(b[i].x), R(b[i].y), R(b[i].z)}, av[3] = {R(a[i].x), R(a[i].y), R(a[i].z)};
+                    for (int p = 0; p < 3; ++p)
+                        for (int q = 0; q < 3; ++q) s[p][q] += bv[p] * av[q];
+                }
+                const R m[4][4] = {{s[0][0] + s[1][1] + s[2][2], s[1][2] - s[2][1], s[2][0] - s[0][2], s[0][1] - s[1][0]},
+                                   {s[1][2] - s[2][1], s[0][0] - s[1][1] - s[2][2], s[0][1] + s[1][0], s[2][0] + s[0][2]},
+                                   {s[2][0] - s[0][2], s[0][1] + s[1][0], s[1][1] - s[0][0] - s[2][2], s[1][2] + s[2][1]},
+                                   {s[0][1] - s[1][0], s[2][0] + s[0][2], s[1][2] + s[2][1], s[2][2] - s[0][0] - s[1][1]}};
+                const alignment<T> got = align_vectors(a, b, nullptr, n);
+                const rq<R> want = dominant_eigenvector(m, widen<R>(got.rotation));
+                if (!rssd) return err_either_sign(got.rotation, want);
+                R sum(0);
+                for (std::size_t i = 0; i < n; ++i) {
+                    const rv<R> d = widen<R>(a[i]) - rotate(want, widen<R>(b[i]));
+                    sum += dot(d, d);
+                }
+                // In ulps of the data's size sqrt(Σ |aᵢ|²): the residuals aᵢ - R bᵢ are differences of
+                // terms that large, so that is the scale their rounding has.
+                R size(0);
+                for (std::size_t i = 0; i < n; ++i) size += dot(widen<R>(a[i]), widen<R>(a[i]));
+                return err(got.rssd, r_sqrt(sum), r_sqrt(size));
+            };
+        };
+        run("align_vectors", "clustered", align_case(false));
+        run("align_vectors: rssd", "clustered", align_case(true));
+        // T R S composed in the reference type and rounded to T; scales 10^[-3, 3], any signs.
+        auto trs_case = [](bool rotation) {
+            return [rotation](rng& g) {
+                const quat<T> r = unit_q<T>(g);
+                R sc[3];
+                for (R& c : sc) c = R(static_cast<T>(pow10(uniform(g, -3, 3)) * (g() & 1 ? 1 : -1)));
+                const rm3<R> m = to_mat3(widen<R>(r));
+                mat4<T> mt;
+                for (std::size_t c = 0; c < 3; ++c) {
+                    mt(0, c) = static_cast<T>(m.c[c].x * sc[c]);
+                    mt(1, c) = static_cast<T>(m.c[c].y * sc[c]);
+                    mt(2, c) = static_cast<T>(m.c[c].z * sc[c]);
+                }
+                const std::optional<trs<T>> d = try_decompose_trs(mt);
+                if (!d) return std::numeric_limits<double>::infinity();
+                const R sign = sc[0] * sc[1] * sc[2] < R(0) ? R(-1) : R(1);
+                if (!rotation) {
+                    // |scale| per axis, relative; the sign rule is checked by the tests.
+                    double e = 0;
+                    const T got[3] = {d->scale.x, d->scale.y, d->scale.z};
+                    for (int c = 0; c < 3; ++c) e = std::max(e, err(std::fabs(got[c]), r_abs(sc[c]), r_abs(sc[c])));
+                    return e;
+                }
+                // R' = R diag(sign of each scale) diag(det sign on x): the rotation of the normalized,
+                // x-sign-corrected columns, built in R from the reference matrix.
+                rm3<R> u;
+                for (int c = 0; c < 3; ++c) {
+                    const R f = (sc[c] < R(0) ? R(-1) : R(1)) * (c == 0 ? sign : R(1));
+                    u.c[c] = m.c[c] * f;
+                }
+                // Compared as rotation matrices, in ulps of 1.
+                const rm3<R> got_m = to_mat3(widen<R>(d->rotation));
+                double e = 0;
+                for (int c = 0; c < 3; ++c) e = std::max(e, err(vec3<T>(T(0), T(0), T(0)), got_m.c[c] - u.c[c], R(1)));
+                return e;
+            };
+        };
+        run("try_decompose_trs: rotation", "TRS", trs_case(true));
+        run("try_decompose_trs: scale", "TRS", trs_case(false));
     }
 
     // Composing a million small rotations, q <- q * step, under three renormalization policies.

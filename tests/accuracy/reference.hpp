@@ -225,4 +225,59 @@ template <class R> rq<R> axis_rotation(int i, R angle) {
     return {i == 0 ? s : R(0), i == 1 ? s : R(0), i == 2 ? s : R(0), c};
 }
 
+/// The rotation by |v| about v / |v|: (sin(|v|/2) v / |v|, cos(|v|/2)).
+template <class R> rq<R> from_rotation_vector(rv<R> v) {
+    const R theta = length(v);
+    if (theta == R(0)) return {};
+    return make(v * (r_sin(theta / R(2)) / theta), r_cos(theta / R(2)));
+}
+/// 2 atan2(|v|, w) v / |v| of the w >= 0 sign of q.
+template <class R> rv<R> to_rotation_vector(rq<R> q) {
+    if (q.w < R(0)) q = q * R(-1);
+    const rv<R> v = vector(q);
+    const R s = length(v);
+    if (s == R(0)) return {};
+    return v * (R(2) * r_atan2(s, q.w) / s);
+}
+/// The unit dominant eigenvector of the symmetric m (indexed w, x, y, z, returned as a quaternion),
+/// by powers of (m + shift I), shift = the sum of |m_ij| (so every eigenvalue of the sum is >= 0):
+/// ten squarings give (m + shift I)^1024, applied to a start vector not orthogonal to the answer.
+template <class R> rq<R> dominant_eigenvector(const R (&m)[4][4], rq<R> start) {
+    R shift(0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) shift += r_abs(m[i][j]);
+    R p[4][4];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) p[i][j] = (m[i][j] + (i == j ? shift : R(0))) / (R(2) * shift);
+    for (int k = 0; k < 10; ++k) {
+        R sq[4][4];
+        R big(0);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                R s(0);
+                for (int l = 0; l < 4; ++l) s += p[i][l] * p[l][j];
+                sq[i][j] = s;
+                big = r_max(big, r_abs(s));
+            }
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) p[i][j] = sq[i][j] / big;
+    }
+    const R v[4] = {start.w, start.x, start.y, start.z};
+    R out[4];
+    for (int i = 0; i < 4; ++i) {
+        out[i] = R(0);
+        for (int j = 0; j < 4; ++j) out[i] += p[i][j] * v[j];
+    }
+    // Two more plain multiplications by m + shift I polish the last rounding of the squarings.
+    for (int k = 0; k < 2; ++k) {
+        R nx[4];
+        for (int i = 0; i < 4; ++i) {
+            nx[i] = shift * out[i];
+            for (int j = 0; j < 4; ++j) nx[i] += m[i][j] * out[j];
+        }
+        for (int i = 0; i < 4; ++i) out[i] = nx[i];
+    }
+    return normalize(rq<R>{out[1], out[2], out[3], out[0]});
+}
+
 }  // namespace hamilton::accuracy
