@@ -23,7 +23,8 @@ namespace hamilton {
 /// weight wᵢ |qᵢ|² (a zero qᵢ not at all). n = 0 or all-zero weights give the identity. When the
 /// largest eigenvalue is not unique (to 2^(-digits/2) of M's largest entry, e.g. two rotations a
 /// half turn apart with equal weights), every unit vector of its eigenspace is a mean; the one
-/// nearest the identity is returned. The result is canonical() (w >= 0). NaN in, NaN out.
+/// nearest the identity is returned. The result is canonical() (w >= 0). NaN in, NaN out; a sum
+/// Σ wᵢ |qᵢ|² that overflows (after the weights' exact rescaling) gives NaN.
 template <class T>
 quat<T> average_rotation(const quat<T>* q, const detail::non_deduced_t<T>* weights_or_null, std::size_t n) noexcept {
     const detail::weight_scaling<T> ws = detail::weight_scale(weights_or_null, n);
@@ -55,7 +56,7 @@ struct alignment {
 /// collinear, all weights or vectors zero, n = 0: the top eigenvalues tie to 2^(-digits/2)) the
 /// optimal rotation nearest the identity is returned, which for one pair (or parallel pairs) is the
 /// shortest arc from b to a, as scipy returns for a single pair. A zero vector only adds its
-/// length² to the rssd. Non-finite vectors give NaN.
+/// length² to the rssd. Non-finite vectors, or products wᵢ |aᵢ| |bᵢ| whose sum overflows, give NaN.
 template <class T>
 alignment<T> align_vectors(const vec3<T>* a, const vec3<T>* b, const detail::non_deduced_t<T>* weights_or_null,
                            std::size_t n) noexcept {

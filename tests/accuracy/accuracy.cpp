@@ -8,6 +8,8 @@
 //   accuracy --full       a million samples per cell (minutes); regenerates docs/accuracy.md
 //   accuracy --samples N  N samples per cell
 //   accuracy --out FILE   also write the Markdown report to FILE
+//   accuracy --only A,B   only the rows whose function name contains A or B (with --full: the
+//                         bounds of a few new rows without the whole run)
 //
 // Errors are in ulps of the result's magnitude: max over components |got - ref| / (eps_T * |ref|),
 // with |ref| the quaternion or vector length (|a| |b| for dot, cross and products, whose result can
@@ -134,22 +136,23 @@ constexpr bound_row bounds[] = {
     {"to_euler: middle angle",                  "near gimbal lock",    6, 6, 6},
     {"batch rotate (AoS, 64 points)",           "unit",                6, 6, 6},
     // Rotation vectors, motion, estimation and decomposition (rotation.hpp, interpolation.hpp,
-    // estimation.hpp, decompose.hpp).
-    {"from_rotation_vector",                    "angle in [0, pi]",            0, 0, 0},
-    {"from_rotation_vector",                    "tiny angle",          0, 0, 0},
-    {"from_rotation_vector",                    "near pi",             0, 0, 0},
-    {"to_rotation_vector",                      "angle in [0, pi]",            0, 0, 0},
-    {"to_rotation_vector",                      "tiny angle",          0, 0, 0},
-    {"to_rotation_vector",                      "near pi",             0, 0, 0},
-    {"world_angular_velocity",                  "0.1 to 3.1 rad apart",            0, 0, 0},
-    {"local_angular_velocity",                  "0.1 to 3.1 rad apart",            0, 0, 0},
-    {"rotate_towards",                          "unit",                0, 0, 0},
-    {"rotation_spline",                         "uneven keys",            0, 0, 0},
-    {"average_rotation",                        "clustered",           0, 0, 0},
-    {"align_vectors",                           "clustered",           0, 0, 0},
-    {"align_vectors: rssd",                     "clustered",           0, 0, 0},
-    {"try_decompose_trs: rotation",             "TRS",                 0, 0, 0},
-    {"try_decompose_trs: scale",                "TRS",                 0, 0, 0},
+    // estimation.hpp, decompose.hpp). Bounds by the same rule, but from 2·10^5 samples per cell
+    // (`accuracy --samples 200000 --only <these names>`), not yet from a --full run.
+    {"from_rotation_vector",                    "angle in [0, pi]",            2, 2, 2},
+    {"from_rotation_vector",                    "tiny angle",          0.5, 0.5, 0.5},
+    {"from_rotation_vector",                    "near pi",             2, 2, 2},
+    {"to_rotation_vector",                      "angle in [0, pi]",            2, 2, 2},
+    {"to_rotation_vector",                      "tiny angle",          2, 2, 2},
+    {"to_rotation_vector",                      "near pi",             1.5, 1.5, 1.5},
+    {"world_angular_velocity",                  "0.1 to 3.1 rad apart",            12, 12, 12},
+    {"local_angular_velocity",                  "0.1 to 3.1 rad apart",            12, 12, 12},
+    {"rotate_towards",                          "unit",                4, 4, 4},
+    {"rotation_spline",                         "uneven keys",         12, 12, 12},
+    {"average_rotation",                        "clustered",           3, 3, 3},
+    {"align_vectors",                           "clustered",           48, 48, 48},
+    {"align_vectors: rssd",                     "clustered",           6, 6, 6},
+    {"try_decompose_trs: rotation",             "TRS",                 3, 3, 3},
+    {"try_decompose_trs: scale",                "TRS",                 1.5, 1.5, 1.5},
     // Drift (run_drift): max | |q| - 1 | over 10^6 compositions, deterministic per type.
     {"drift: normalize every step",             "1e6 steps",           2, 3, 3},
     {"drift: normalize every 1000",             "1e6 steps",           384, 256, 256},
@@ -205,7 +208,22 @@ struct options {
     long samples = 4000;
     bool full = false;
     const char* out = nullptr;
+    const char* only = nullptr;  // comma-separated substrings of function names; null: all rows
 };
+
+/// Whether --only selects the row of `function`.
+bool selected(const options& opt, const std::string& function) {
+    if (opt.only == nullptr) return true;
+    const std::string list = opt.only;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t end = std::min(list.find(',', start), list.size());
+        const std::string token = list.substr(start, end - start);
+        if (!token.empty() && function.find(token) != std::string::npos) return true;
+        start = end + 1;
+    }
+    return false;
+}
 
 struct result {
     std::string function, domain, unit;
@@ -353,6 +371,7 @@ struct runner {
     /// Runs f(g) -> error for opt.samples samples and records the largest.
     template <class F>
     void run(const char* function, const char* domain, F f, const char* unit = "ulps") {
+        if (!selected(opt, function)) return;
         rng g(seed_of(function, domain, type_index<T>));
         double mx = 0;
         for (long i = 0; i < opt.samples; ++i) {
@@ -978,6 +997,7 @@ struct runner {
         rng g(seed_of("drift", "1e6 steps", type_index<T>));
         for (quat<T>& p : pool) p = rotation_by<T>(g, 1e-3L);
         auto walk = [&](const char* name, long every) {
+            if (!selected(opt, name)) return;
             quat<T> q{};
             R worst(0);
             for (long i = 1; i <= steps; ++i) {
@@ -1038,7 +1058,7 @@ std::string report(const options& opt) {
     return s;
 }
 
-int check() {
+int check(const options& opt) {
     int failures = 0;
     for (const result& r : results) {
         const bound_row* b = find_bound(r);
@@ -1058,6 +1078,7 @@ int check() {
         }
     }
     for (const bound_row& b : bounds) {
+        if (!selected(opt, b.function)) continue;
         bool used = false;
         for (const result& r : results) used = used || (r.function == b.function && r.domain == b.domain);
         if (!used) {
@@ -1080,10 +1101,12 @@ int main(int argc, char** argv) {
             opt.samples = 1000000;
         } else if (std::strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
             opt.samples = std::atol(argv[++i]);
+        } else if (std::strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
+            opt.only = argv[++i];
         } else if (std::strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
             opt.out = argv[++i];
         } else {
-            std::fprintf(stderr, "usage: %s [--full] [--samples N] [--out FILE]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--full] [--samples N] [--only NAME,NAME] [--out FILE]\n", argv[0]);
             return 2;
         }
     }
@@ -1101,7 +1124,7 @@ int main(int argc, char** argv) {
         std::fputs(md.c_str(), f);
         std::fclose(f);
     }
-    const int failures = check();
+    const int failures = check(opt);
     if (failures) std::fprintf(stderr, "%d accuracy bound(s) exceeded\n", failures);
     return failures ? 1 : 0;
 }
