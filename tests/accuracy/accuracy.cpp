@@ -136,20 +136,20 @@ constexpr bound_row bounds[] = {
     {"to_euler: middle angle",                  "near gimbal lock",    6, 6, 6},
     {"batch rotate (AoS, 64 points)",           "unit",                6, 6, 6},
     // Rotation vectors, motion, estimation and decomposition (rotation.hpp, interpolation.hpp,
-    // estimation.hpp, decompose.hpp). Bounds by the same rule, but from 2·10^5 samples per cell
-    // (`accuracy --samples 200000 --only <these names>`), not yet from a --full run.
+    // estimation.hpp, decompose.hpp). Bounds by the same rule, from `accuracy --full --only` with
+    // these rows' names (10^6 samples per cell).
     {"from_rotation_vector",                    "angle in [0, pi]",            2, 2, 2},
     {"from_rotation_vector",                    "tiny angle",          0.5, 0.5, 0.5},
     {"from_rotation_vector",                    "near pi",             2, 2, 2},
     {"to_rotation_vector",                      "angle in [0, pi]",            2, 2, 2},
     {"to_rotation_vector",                      "tiny angle",          2, 2, 2},
-    {"to_rotation_vector",                      "near pi",             1.5, 1.5, 1.5},
+    {"to_rotation_vector",                      "near pi",             2, 2, 2},
     {"world_angular_velocity",                  "0.1 to 3.1 rad apart",            12, 12, 12},
     {"local_angular_velocity",                  "0.1 to 3.1 rad apart",            12, 12, 12},
     {"rotate_towards",                          "unit",                4, 4, 4},
-    {"rotation_spline",                         "uneven keys",         12, 12, 12},
+    {"rotation_spline",                         "uneven keys",         16, 16, 16},
     {"average_rotation",                        "clustered",           3, 3, 3},
-    {"align_vectors",                           "clustered",           48, 48, 48},
+    {"align_vectors",                           "clustered",           64, 64, 64},
     {"align_vectors: rssd",                     "clustered",           6, 6, 6},
     {"try_decompose_trs: rotation",             "TRS",                 3, 3, 3},
     {"try_decompose_trs: scale",                "TRS",                 1.5, 1.5, 1.5},
