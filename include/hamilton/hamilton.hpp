@@ -20,3 +20,5 @@
 #include "frames.hpp"
 #include "batch.hpp"
 #include "dualquat.hpp"
+#include "estimation.hpp"
+#include "decompose.hpp"
