@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-cmake_minimum_required(VERSION 3.25)
+# Consumers (add_subdirectory, FetchContent, find_package) need CMake 3.16; the presets use 3.25.
+cmake_minimum_required(VERSION 3.16...3.28)
 
 # The version is written once, in version.hpp.
 file(STRINGS include/hamilton/version.hpp _hamilton_version_lines REGEX "#define HAMILTON_VERSION_(MAJOR|MINOR|PATCH) ")
@@ -9,11 +10,18 @@ endforeach()
 project(hamilton VERSION ${_hamilton_MAJOR}.${_hamilton_MINOR}.${_hamilton_PATCH}
         DESCRIPTION "Header-only C++17 quaternions for game and graphics code" LANGUAGES CXX)
 
-option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_BENCH "Build hamilton's benchmarks" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_INSTALL "Generate hamilton's install target" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" ${PROJECT_IS_TOP_LEVEL})
+# PROJECT_IS_TOP_LEVEL exists from CMake 3.21 on.
+if(CMAKE_VERSION VERSION_LESS 3.21)
+  string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" _hamilton_top_level)
+else()
+  set(_hamilton_top_level ${PROJECT_IS_TOP_LEVEL})
+endif()
+
+option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${_hamilton_top_level})
+option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${_hamilton_top_level})
+option(HAMILTON_BUILD_BENCH "Build hamilton's benchmarks" ${_hamilton_top_level})
+option(HAMILTON_INSTALL "Generate hamilton's install target" ${_hamilton_top_level})
+option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" ${_hamilton_top_level})
 option(HAMILTON_NO_EXCEPTIONS "Build hamilton's own targets with -fno-exceptions -fno-rtti" OFF)
 
 include(GNUInstallDirs)
@@ -42,6 +50,7 @@ endif()
 if(HAMILTON_INSTALL)
   include(CMakePackageConfigHelpers)
   install(DIRECTORY include/hamilton DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/hamilton)
   install(TARGETS hamilton EXPORT hamiltonTargets)
   # Header-only: the package files are architecture-independent and go under share/.
   set(_hamilton_cmake_dir ${CMAKE_INSTALL_DATADIR}/cmake/hamilton)
@@ -55,6 +64,11 @@ if(HAMILTON_INSTALL)
           DESTINATION ${_hamilton_cmake_dir})
 endif()
 
+# The tests, examples and benchmarks use newer CMake (file(CONFIGURE) is 3.18; the presets need 3.25).
+if((HAMILTON_BUILD_TESTS OR HAMILTON_BUILD_EXAMPLES OR HAMILTON_BUILD_BENCH) AND CMAKE_VERSION VERSION_LESS 3.20)
+  message(FATAL_ERROR "hamilton's tests, examples and benchmarks need CMake 3.20; consumers need 3.16 "
+                      "(set HAMILTON_BUILD_TESTS, HAMILTON_BUILD_EXAMPLES and HAMILTON_BUILD_BENCH to OFF)")
+endif()
 if(HAMILTON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

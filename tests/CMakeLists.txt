@@ -2,6 +2,18 @@
 find_package(Catch2 2 REQUIRED)
 find_package(glm REQUIRED)
 include(Catch)
+if(HAMILTON_HOST_TEST_HEADERS)
+  # Cross builds (cmake/mingw-w64-x86_64.cmake): the host's header-only Catch2 and GLM, seen through
+  # a directory that holds only them, so the target's compiler sees no other host header.
+  set(_dir ${CMAKE_CURRENT_BINARY_DIR}/host-test-headers)
+  file(MAKE_DIRECTORY ${_dir})
+  foreach(_pkg catch2 glm)
+    if(NOT EXISTS ${_dir}/${_pkg})
+      file(CREATE_LINK ${HAMILTON_HOST_TEST_HEADERS}/${_pkg} ${_dir}/${_pkg} SYMBOLIC)
+    endif()
+  endforeach()
+  set_target_properties(Catch2::Catch2 glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${_dir})
+endif()
 
 # One Catch2 main, built with the same flags as the tests (so -fno-exceptions builds agree).
 add_library(hamilton_test_support STATIC support/catch_main.cpp)
@@ -41,20 +53,51 @@ add_test(NAME package_install
          COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
 set_tests_properties(package_install PROPERTIES FIXTURES_SETUP hamilton_installed LABELS package)
 set(_consumer_opts -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
+set(_consumer_run consumer)
+set(_find_opts -DCMAKE_PREFIX_PATH=${_prefix})
+if(CMAKE_CROSSCOMPILING)
+  # The toolchain re-roots package searches into the target's sysroot; name the package directly.
+  list(APPEND _find_opts -Dhamilton_DIR=${_prefix}/${CMAKE_INSTALL_DATADIR}/cmake/hamilton)
+  # The consumers are cross-built with the same toolchain and run through the same emulator.
+  list(APPEND _consumer_opts -DCMAKE_TOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE})
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(_consumer_run ${CMAKE_CROSSCOMPILING_EMULATOR} consumer${CMAKE_EXECUTABLE_SUFFIX})
+  endif()
+endif()
 add_test(NAME package_find_package
          COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/examples/consumer
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer-find-package --build-generator ${CMAKE_GENERATOR}
-                 --build-options ${_consumer_opts} -DCMAKE_PREFIX_PATH=${_prefix}
-                 --test-command consumer)
+                 --build-options ${_consumer_opts} ${_find_opts}
+                 --test-command ${_consumer_run})
 set_tests_properties(package_find_package PROPERTIES FIXTURES_REQUIRED hamilton_installed LABELS package)
 foreach(_mode add_subdirectory fetchcontent)
   add_test(NAME package_${_mode}
            COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/consumers/${_mode}
                    ${CMAKE_CURRENT_BINARY_DIR}/consumer-${_mode} --build-generator ${CMAKE_GENERATOR}
                    --build-options ${_consumer_opts} -DHAMILTON_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   --test-command consumer)
+                   --test-command ${_consumer_run})
   set_tests_properties(package_${_mode} PROPERTIES LABELS package)
 endforeach()
 
 add_subdirectory(accuracy)
 add_subdirectory(fuzz)
+
+# Builds that only have to compile, built as part of `all`; the CTest tests rebuild them, so a
+# `ctest` run alone also reports them.
+#  - windows_macros: every header after <windows.h>'s function-like min/max macros.
+#  - consumer_warnings: every public function for float, double and long double under the warning
+#    flags of a strict consumer, with -Werror.
+add_library(hamilton_consumer_warnings OBJECT build_checks/consumer_warnings.cpp)
+target_link_libraries(hamilton_consumer_warnings PRIVATE hamilton::hamilton glm::glm)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(hamilton_consumer_warnings PRIVATE
+    -Werror -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion
+    -Wold-style-cast -Wundef -Wcast-align -Wshadow -Wnull-dereference)
+elseif(MSVC)
+  target_compile_options(hamilton_consumer_warnings PRIVATE /W4 /WX)
+endif()
+foreach(_check consumer_warnings)
+  add_test(NAME build_${_check}
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target hamilton_${_check})
+  set_tests_properties(build_${_check} PROPERTIES LABELS package)
+endforeach()

@@ -38,7 +38,7 @@ const std::size_t sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 31, 33, 1000};
 template <class T>
 bool same_bits(T a, T b) {
     if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
+        return (a == b && std::signbit(a) == std::signbit(b)) || (hamilton::test::is_nan(a) && hamilton::test::is_nan(b));
     else
         return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
@@ -262,14 +262,14 @@ TEMPLATE_TEST_CASE("batch rotate: a non-unit q rotates by q / |q|, a zero q give
         CHECK(ulps_of(out[i], ref_rotate(u, in[i]), length(ref(in[i]))) <= ulps::arithmetic);
     rotate(quat<T>{0, 0, 0, 0}, in.data(), out.data(), in.size());
     bool all_nan = true;
-    for (const auto& p : out) all_nan = all_nan && std::isnan(p.x) && std::isnan(p.y) && std::isnan(p.z);
+    for (const auto& p : out) all_nan = all_nan && hamilton::test::is_nan(p.x) && hamilton::test::is_nan(p.y) && hamilton::test::is_nan(p.z);
     CHECK(all_nan);
     // NaN in a point stays in that point only.
     in[5].y = std::numeric_limits<T>::quiet_NaN();
     rotate(u, in.data(), out.data(), in.size());
-    CHECK(std::isnan(out[5].x));
-    CHECK_FALSE(std::isnan(out[4].x));
-    CHECK_FALSE(std::isnan(out[6].z));
+    CHECK(hamilton::test::is_nan(out[5].x));
+    CHECK_FALSE(hamilton::test::is_nan(out[4].x));
+    CHECK_FALSE(hamilton::test::is_nan(out[6].z));
 }
 
 TEMPLATE_TEST_CASE("batch rotate over more than 8 MiB of output (streaming stores where the target has them)",

@@ -273,12 +273,12 @@ TEMPLATE_TEST_CASE("to_euler: degenerate and scaled input", "[euler]", HAMILTON_
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
     for (const quat<T>& bad : {quat<T>{0, 0, 0, 0}, quat<T>{nan, 0, 0, 1}, quat<T>{0, inf, 0, 1}}) {
         const euler_result<T> r = to_euler(bad, euler_order::zyx, euler_frame::intrinsic);
-        CHECK(std::isnan(r.angles.a0));
-        CHECK(std::isnan(r.angles.a1));
-        CHECK(std::isnan(r.angles.a2));
+        CHECK(hamilton::test::is_nan(r.angles.a0));
+        CHECK(hamilton::test::is_nan(r.angles.a1));
+        CHECK(hamilton::test::is_nan(r.angles.a2));
         CHECK_FALSE(r.gimbal_lock);
     }
-    CHECK(std::isnan(from_euler(euler_angles<T>{nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic).w));
+    CHECK(hamilton::test::is_nan(from_euler(euler_angles<T>{nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic).w));
     // The magnitude cancels: a tiny or huge multiple of q has q's angles.
     rng g(305);
     for (int n = 0; n < 100; ++n) {

@@ -18,7 +18,7 @@ constexpr int n_random = 4000;
 
 template <class T>
 bool glm_any_nan(const glm::qua<T, glm::defaultp>& g) {
-    return std::isnan(g.x) || std::isnan(g.y) || std::isnan(g.z) || std::isnan(g.w);
+    return hamilton::test::is_nan(g.x) || hamilton::test::is_nan(g.y) || hamilton::test::is_nan(g.z) || hamilton::test::is_nan(g.w);
 }
 }  // namespace
 
@@ -121,18 +121,18 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::sqrt and glm::pow return NaN for negative re
     using T = TestType;
     using Q = quat<T>;
     // sqrt(−4): GLM takes std::pow(−4, ½) = NaN; right 2i.
-    CHECK(std::isnan(glm::sqrt(to_glm(Q::real(-4))).w));
+    CHECK(hamilton::test::is_nan(glm::sqrt(to_glm(Q::real(-4))).w));
     CHECK(sqrt(Q::real(-4)) == Q{2, 0, 0, 0});
-    CHECK(std::isnan(glm::pow(to_glm(Q::real(-4)), T(0.5)).w));
+    CHECK(hamilton::test::is_nan(glm::pow(to_glm(Q::real(-4)), T(0.5)).w));
     CHECK(error_ulps(pow(Q::real(-4), T(0.5)), lquat{2, 0, 0, 0}) <= ulps::transcendental);
     // −1 + εi with ε² below epsilon (1e-9 in double, 1e-4 in float): GLM NaN; right ≈ ε/2 + i.
     const Q q{std::sqrt(eps<T>) / 4, 0, 0, -1};
-    CHECK(std::isnan(glm::sqrt(to_glm(q)).w));
+    CHECK(hamilton::test::is_nan(glm::sqrt(to_glm(q)).w));
     const lquat want = ref_::sqrt(ref(q));
     CHECK(error_ulps(sqrt(q), want) <= ulps::transcendental);
     CHECK(error_ulps(sqrt(q).w, want.w) <= ulps::transcendental);
     const Q q9{T(1e-9), 0, 0, -1};
-    CHECK(std::isnan(glm::sqrt(to_glm(q9)).w));
+    CHECK(hamilton::test::is_nan(glm::sqrt(to_glm(q9)).w));
     CHECK(error_ulps(sqrt(q9), ref_::sqrt(ref(q9))) <= ulps::transcendental);
 }
 
@@ -265,7 +265,7 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::inverse of huge gives 0, of tiny gives inf a
     const Q t{tiny, 0, 0, 0};
     const auto gt = glm::inverse(to_glm(t));
     CHECK(gt.x == -inf_v<T>);
-    CHECK(std::isnan(gt.w));
+    CHECK(hamilton::test::is_nan(gt.w));
     CHECK(error_ulps(inverse(t), ref_::inv(ref(t))) <= ulps::division);
 }
 

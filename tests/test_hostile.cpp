@@ -37,13 +37,13 @@ struct h {
 /// Same value, bit for bit up to NaN payloads: signed zeros differ, NaN equals NaN.
 template <class T>
 bool same(T a, T b) {
-    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    if (hamilton::test::is_nan(a) || hamilton::test::is_nan(b)) return hamilton::test::is_nan(a) && hamilton::test::is_nan(b);
     return a == b && std::signbit(a) == std::signbit(b);
 }
 /// Same value, with -0 == +0 (where a header documents a zero but not its sign).
 template <class T>
 bool equal(T a, T b) {
-    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    if (hamilton::test::is_nan(a) || hamilton::test::is_nan(b)) return hamilton::test::is_nan(a) && hamilton::test::is_nan(b);
     return a == b;
 }
 
@@ -115,14 +115,14 @@ struct table {
     }
     void all_nan(const char* call, const quat<T>& got) {
         rows.push_back({call, show(got), "all NaN",
-                        std::isnan(got.x) && std::isnan(got.y) && std::isnan(got.z) && std::isnan(got.w)});
+                        hamilton::test::is_nan(got.x) && hamilton::test::is_nan(got.y) && hamilton::test::is_nan(got.z) && hamilton::test::is_nan(got.w)});
     }
     void all_nan(const char* call, const vec3<T>& got) {
-        rows.push_back({call, show(got), "all NaN", std::isnan(got.x) && std::isnan(got.y) && std::isnan(got.z)});
+        rows.push_back({call, show(got), "all NaN", hamilton::test::is_nan(got.x) && hamilton::test::is_nan(got.y) && hamilton::test::is_nan(got.z)});
     }
     void all_nan(const char* call, const mat3<T>& got) {
         bool ok = true;
-        for (T e : got.data) ok = ok && std::isnan(e);
+        for (T e : got.data) ok = ok && hamilton::test::is_nan(e);
         rows.push_back({call, show(got), "all NaN", ok});
     }
     template <class V>
@@ -133,16 +133,16 @@ struct table {
 
 template <class T>
 bool finite(const quat<T>& q) {
-    return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+    return hamilton::test::is_finite(q.x) && hamilton::test::is_finite(q.y) && hamilton::test::is_finite(q.z) && hamilton::test::is_finite(q.w);
 }
 template <class T>
 bool finite(const vec3<T>& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    return hamilton::test::is_finite(v.x) && hamilton::test::is_finite(v.y) && hamilton::test::is_finite(v.z);
 }
 template <class T>
 bool finite(const mat3<T>& m) {
     for (T e : m.data)
-        if (!std::isfinite(e)) return false;
+        if (!hamilton::test::is_finite(e)) return false;
     return true;
 }
 /// A finite rotation matrix (orthonormal columns, determinant +1) to a few ulps.
@@ -540,7 +540,7 @@ table<T> euler_table() {
         const euler_result<T> r = to_euler(q, euler_order::zyx, euler_frame::intrinsic);
         t.that("to_euler(zero, inf or nan): NaN angles, no lock", quat<T>(r.angles.a0, r.angles.a1, r.angles.a2, T(0)),
                "NaN angles, gimbal_lock false",
-               std::isnan(r.angles.a0) && std::isnan(r.angles.a1) && std::isnan(r.angles.a2) && !r.gimbal_lock);
+               hamilton::test::is_nan(r.angles.a0) && hamilton::test::is_nan(r.angles.a1) && hamilton::test::is_nan(r.angles.a2) && !r.gimbal_lock);
     }
     const euler_result<T> id = to_euler(one, euler_order::zxz, euler_frame::intrinsic);
     t.that("to_euler(identity, zxz): lock at a1 = 0", quat<T>(id.angles.a0, id.angles.a1, id.angles.a2, T(0)),
@@ -563,10 +563,10 @@ table<T> euler_table() {
     {
         const euler_result<T> c = to_euler_closest(nan_x, euler_order::zyx, euler_frame::intrinsic, E{1, 2, 3});
         t.that("to_euler_closest(nan, ...): NaN angles", Q(c.angles.a0, c.angles.a1, c.angles.a2, T(0)), "NaN angles",
-               std::isnan(c.angles.a0) && std::isnan(c.angles.a1) && std::isnan(c.angles.a2));
+               hamilton::test::is_nan(c.angles.a0) && hamilton::test::is_nan(c.angles.a1) && hamilton::test::is_nan(c.angles.a2));
         const yaw_pitch_roll<T> y = to_yaw_pitch_roll(Q{0, 0, 0, 0});
         t.that("to_yaw_pitch_roll(zero): NaN angles", Q(y.yaw, y.pitch, y.roll, T(0)), "NaN angles",
-               std::isnan(y.yaw) && std::isnan(y.pitch) && std::isnan(y.roll));
+               hamilton::test::is_nan(y.yaw) && hamilton::test::is_nan(y.pitch) && hamilton::test::is_nan(y.roll));
     }
     t.all_nan("from_unity_euler_deg(nan)", from_unity_euler_deg(vec3<T>{H::nan, 0, 0}));
     t.all_nan("to_unity_euler_deg(zero)", to_unity_euler_deg(zero));
@@ -576,7 +576,7 @@ table<T> euler_table() {
     {
         const unreal_rotator<T> u = to_unreal_rotator(inf_w);
         t.that("to_unreal_rotator(inf): NaN angles", Q(u.pitch, u.yaw, u.roll, T(0)), "NaN angles",
-               std::isnan(u.pitch) && std::isnan(u.yaw) && std::isnan(u.roll));
+               hamilton::test::is_nan(u.pitch) && hamilton::test::is_nan(u.yaw) && hamilton::test::is_nan(u.roll));
     }
     t.all_nan("from_euler(nan, 0, 0)", from_euler(E{H::nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic));
     t.all_nan("from_euler(inf, 0, 0)", from_euler(E{H::inf, 0, 0}, euler_order::xyz, euler_frame::intrinsic));
@@ -601,9 +601,9 @@ table<T> frames_batch_io_table() {
     const V c = convert(convert(odd, coordinate_systems::unity, coordinate_systems::opengl), coordinate_systems::opengl, coordinate_systems::unity);
     t.is("convert round trip of (-0, inf, den) is exact", c, odd, true);
     t.that("convert(nan) is NaN", convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender), "one NaN component",
-           std::isnan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).x) ||
-               std::isnan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).y) ||
-               std::isnan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).z));
+           hamilton::test::is_nan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).x) ||
+               hamilton::test::is_nan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).y) ||
+               hamilton::test::is_nan(convert(V{H::nan, 0, 0}, coordinate_systems::unity, coordinate_systems::blender).z));
 
     {
         // Quaternions convert exactly too: (w, det(M) M v), so -0, inf and NaN keep their places.

@@ -232,14 +232,14 @@ TEST_CASE("from_string keeps the sign of zero and of NaN", "[io]") {
     CHECK(!std::signbit(b.value->z));  // a coordinate left out is +0
     const auto c = from_string("nan - nan k");
     REQUIRE(c);
-    CHECK(std::isnan(c.value->w));
+    CHECK(hamilton::test::is_nan(c.value->w));
     CHECK(!std::signbit(c.value->w));
-    CHECK(std::isnan(c.value->z));
+    CHECK(hamilton::test::is_nan(c.value->z));
     CHECK(std::signbit(c.value->z));
     const auto d = from_string("(-0, 0, -nan, 1)");
     REQUIRE(d);
     CHECK(std::signbit(d.value->w));
-    CHECK(std::isnan(d.value->y));
+    CHECK(hamilton::test::is_nan(d.value->y));
     CHECK(std::signbit(d.value->y));
 }
 
@@ -439,7 +439,7 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
     char buf[detail::max_number_chars<T> + 1];
     for (int n = 0; n < 3000; ++n) {
         const T v = std::fabs(random_real<T>(g));
-        if (!std::isfinite(v)) continue;
+        if (!hamilton::test::is_finite(v)) continue;
         const std::to_chars_result w = detail::write_real_printf(buf, buf + sizeof buf, v);
         REQUIRE(w.ec == std::errc());
         const std::string s(buf, w.ptr);
@@ -509,7 +509,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
         REQUIRE(end == text + k);
         bool nonzero_digits = false;
         for (const char* c = text; *c != 'e'; ++c) nonzero_digits |= *c >= '1' && *c <= '9';
-        if (std::isinf(direct) || (direct == T(0) && nonzero_digits)) {
+        if (hamilton::test::is_inf(direct) || (direct == T(0) && nonzero_digits)) {
             REQUIRE(ours == parse_errc::out_of_range);
             ++out_of_range;
         } else {

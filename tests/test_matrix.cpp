@@ -104,7 +104,7 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
     HAMILTON_CHECK_WORST(vs_glm, ulps::division);
     HAMILTON_CHECK_WORST(ortho, ulps::division);
     HAMILTON_CHECK_WORST(det, ulps::division);
-    CHECK(std::isnan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));
+    CHECK(hamilton::test::is_nan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));
 }
 
 TEMPLATE_TEST_CASE("to_mat3 of a drifted q is still a rotation; GLM mat3_cast of it is not",
@@ -180,7 +180,7 @@ TEMPLATE_TEST_CASE("from_mat3 is accurate near a half turn, where the trace form
         // The trace formula divides by w ≈ d / 2, computed from 1 + trace ≈ d²: NaN or far off.
         const quat<T> tr = trace_only_from_mat3(m);
         if (d < T(1e-4) || (sizeof(T) == sizeof(float) && d <= T(1e-4)))
-            CHECK((all_nan(tr) || std::isinf(tr.x) || sign_free_error_ulps(tr, want) > 1000));
+            CHECK((all_nan(tr) || hamilton::test::is_inf(tr.x) || sign_free_error_ulps(tr, want) > 1000));
     }
 }
 

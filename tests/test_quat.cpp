@@ -473,7 +473,7 @@ TEMPLATE_TEST_CASE("NaN in, NaN out", "[quat][degenerate]", HAMILTON_ALL_REAL_TY
     const T nan = nan_v<T>;
     for (const Q q : {Q{nan, 0, 0, 0}, Q{0, nan, 0, 1}, Q{0, 0, nan, 0}, Q{1, 2, 3, nan}, Q{inf_v<T>, nan, 0, 0}}) {
         CAPTURE(q);
-        CHECK(std::isnan(length(q)));
+        CHECK(hamilton::test::is_nan(length(q)));
         CHECK(all_nan(normalize(q)));
         CHECK_FALSE(try_normalize(q).has_value());
         CHECK(all_nan(inverse(q)));
@@ -507,7 +507,7 @@ TEST_CASE("vec3: length and normalize are range-safe too", "[vec3][range]") {
     CHECK(normalize(vec3f{0, 0, 1e-30f}) == vec3f{0, 0, 1});
     CHECK(normalize(vec3d{0, 0, 0}) == vec3d{0, 0, 0});
     CHECK(normalize(vec3d{std::numeric_limits<double>::infinity(), 0, 0}) == vec3d{1, 0, 0});
-    CHECK(std::isnan(length(vec3d{std::nan(""), 1, 0})));
+    CHECK(hamilton::test::is_nan(length(vec3d{std::nan(""), 1, 0})));
     CHECK(cross(vec3d{1, 0, 0}, vec3d{0, 1, 0}) == vec3d{0, 0, 1});
     CHECK(dot(vec3d{1, 2, 3}, vec3d{4, -5, 6}) == 12);
 }

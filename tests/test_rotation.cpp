@@ -98,8 +98,8 @@ TEMPLATE_TEST_CASE("to_axis_angle: angle in [0, π], axis flipped with -q, ident
     CHECK(error_ulps(to_axis_angle(quat<T>{0, 1, 0, 0}).angle, pi<long double>) <= ulps::arithmetic);
 
     const axis_angle<T> nan = to_axis_angle(quat<T>{T(NAN), 0, 0, 1});
-    CHECK(std::isnan(nan.angle));
-    CHECK(std::isnan(nan.axis.x));
+    CHECK(hamilton::test::is_nan(nan.angle));
+    CHECK(hamilton::test::is_nan(nan.axis.x));
 
     rng g(14);
     for (int n = 0; n < 2000; ++n) {
@@ -221,7 +221,7 @@ TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q; rotate needs a unit q"
         const vec3<long double> fast = rotate(ref(q), ref(v));
         CHECK(error_ulps(fast, ref(v) + (want - ref(v)) * n2) <= ulps::division);
     }
-    CHECK(std::isnan(rotate_sandwich(quat<T>{0, 0, 0, 0}, vx<T>()).x));
+    CHECK(hamilton::test::is_nan(rotate_sandwich(quat<T>{0, 0, 0, 0}, vx<T>()).x));
 }
 
 TEMPLATE_TEST_CASE("rotate_about is section 13's translate, rotate, translate back", "[rotation][rotate]",
@@ -538,7 +538,7 @@ TEMPLATE_TEST_CASE("angle_between: [0, π], q ≡ -q, full relative precision fo
     HAMILTON_CHECK_WORST(w, ulps::transcendental);
     HAMILTON_CHECK_WORST(tiny, ulps::transcendental);
     CHECK(angle_between(quat<T>{}, quat<T>{}) == T(0));
-    CHECK(std::isnan(angle_between(quat<T>{}, quat<T>{T(NAN), 0, 0, 1})));
+    CHECK(hamilton::test::is_nan(angle_between(quat<T>{}, quat<T>{T(NAN), 0, 0, 1})));
 }
 
 TEST_CASE("angle_between keeps a 1e-7 rad difference in float, where 2 acos(|a·b|) gives 0",

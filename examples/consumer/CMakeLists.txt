@@ -1,5 +1,5 @@
 # The two lines a user adds to their own CMakeLists.txt are marked below.
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.16)
 project(consumer LANGUAGES CXX)
 
 find_package(hamilton CONFIG REQUIRED)                       # line 1

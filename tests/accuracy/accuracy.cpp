@@ -137,6 +137,27 @@ constexpr bound_row bounds[] = {
     {"drift: never normalize",                  "1e6 steps",           32768, 262144, 196608},
 };
 
+// Builds where a bound above cannot hold, each named with its own bound and the reason. Only the
+// named build uses the row (it replaces the row above there); everywhere else the table above
+// holds unchanged. A row whose build is active but that measures nothing fails like any other.
+struct build_bound_row {
+    bool active;           // this build is the one named
+    const char* build;     // its name, printed with a failure
+    bound_row bound;       // replaces the row of the same function and domain
+    const char* why;
+};
+#if defined(__MINGW32__)
+constexpr bool build_mingw = true;
+#else
+constexpr bool build_mingw = false;
+#endif
+constexpr build_bound_row build_bounds[] = {
+    // MinGW-w64's long double libm (its own x87 powl/atan2l/sincosl, not glibc's) is less accurate
+    // just off the negative real axis: measured 8.96 ulps (quick mode) under wine.
+    {build_mingw, "MinGW-w64 (long double libm of the MinGW runtime)",
+     {"pow", "near -real", 8, 8, 12}, "the runtime's powl, atan2l, sinl, cosl"},
+};
+
 // Domain descriptions, printed under the table.
 constexpr const char* domain_legend[][2] = {
     {"unit", "random unit quaternions (uniform components in [-1, 1], |q| >= 0.1, normalized in T), "
@@ -814,6 +835,8 @@ struct runner {
 
 // ---------------------------------------------------------------------------------------------
 const bound_row* find_bound(const result& r) {
+    for (const build_bound_row& b : build_bounds)
+        if (b.active && r.function == b.bound.function && r.domain == b.bound.domain) return &b.bound;
     for (const bound_row& b : bounds)
         if (r.function == b.function && r.domain == b.domain) return &b;
     return nullptr;

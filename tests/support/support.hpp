@@ -13,13 +13,78 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include <catch2/catch.hpp>
 
+// Builds whose floating point differs from IEEE-754 round-to-nearest without contraction: a test whose
+// claim cannot hold there names the build and states what it expects instead
+// (HAMILTON_TEST_FAST_MATH ? fast-math expectation : IEEE expectation). Detected from the compiler's
+// own macros, so a user's flags select them too.
+//  - HAMILTON_TEST_FAST_MATH: -ffast-math (or -Ofast): no NaN/inf assumed by the optimizer,
+//    reassociation, reciprocals, no signed zeros, and flush-to-zero / denormals-are-zero set at
+//    program start (crtfastmath.o), so subnormal inputs read as 0 and subnormal results are 0.
+//  - HAMILTON_TEST_FMA: the target has FMA and the compiler may contract a * b + c into one
+//    rounding (g++ across statements by default; clang within an expression, or across statements
+//    with -ffp-contract=fast): results may differ from the separately rounded formula by an ulp or so.
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+#define HAMILTON_TEST_FAST_MATH 1
+#else
+#define HAMILTON_TEST_FAST_MATH 0
+#endif
+#if defined(__FMA__) || defined(__aarch64__) || defined(__FP_FAST_FMA)
+#define HAMILTON_TEST_FMA 1
+#else
+#define HAMILTON_TEST_FMA 0
+#endif
+
 namespace hamilton::test {
+
+/// NaN, infinity and finiteness read from the bits, so -ffinite-math-only cannot fold the tests away
+/// (std::isnan is folded to false there). The test's own copy, independent of hamilton's detail.
+enum class fp_kind { finite, inf, nan };
+template <class T>
+fp_kind classify_bits(T v) {
+    if constexpr (std::is_same_v<T, float>) {
+        std::uint32_t b;
+        std::memcpy(&b, &v, sizeof b);
+        b &= 0x7fffffffu;
+        return b < 0x7f800000u ? fp_kind::finite : b == 0x7f800000u ? fp_kind::inf : fp_kind::nan;
+    } else if constexpr (std::is_same_v<T, double> ||
+                         std::numeric_limits<T>::digits == std::numeric_limits<double>::digits) {
+        const double d = static_cast<double>(v);  // exact: the same format
+        std::uint64_t b;
+        std::memcpy(&b, &d, sizeof b);
+        b &= 0x7fffffffffffffffu;
+        return b < 0x7ff0000000000000u ? fp_kind::finite : b == 0x7ff0000000000000u ? fp_kind::inf : fp_kind::nan;
+    } else {
+        static_assert(std::numeric_limits<T>::digits == 64, "x87 long double expected");
+        unsigned char raw[sizeof(T)];
+        std::memcpy(raw, &v, sizeof v);
+        std::uint64_t mant;
+        std::uint16_t se;
+        std::memcpy(&mant, raw, 8);
+        std::memcpy(&se, raw + 8, 2);
+        if ((se & 0x7fff) != 0x7fff) return fp_kind::finite;
+        return mant == 0x8000000000000000u ? fp_kind::inf : fp_kind::nan;
+    }
+}
+template <class T>
+bool is_nan(T v) {
+    return classify_bits(v) == fp_kind::nan;
+}
+template <class T>
+bool is_inf(T v) {
+    return classify_bits(v) == fp_kind::inf;
+}
+template <class T>
+bool is_finite(T v) {
+    return classify_bits(v) == fp_kind::finite;
+}
 
 /// The test types, for TEMPLATE_TEST_CASE.
 #define HAMILTON_REAL_TYPES float, double
@@ -180,8 +245,8 @@ struct worst_error {
     std::string input;
     template <class Q>
     void add(double e, const Q& q) {
-        if (std::isnan(ulps)) return;
-        if (std::isnan(e) || e > ulps) {
+        if (hamilton::test::is_nan(ulps)) return;
+        if (hamilton::test::is_nan(e) || e > ulps) {
             ulps = e;
             input = Catch::StringMaker<Q>::convert(q);
         }
@@ -190,7 +255,7 @@ struct worst_error {
 
 template <class T>
 bool all_nan(const quat<T>& q) {
-    return std::isnan(q.x) && std::isnan(q.y) && std::isnan(q.z) && std::isnan(q.w);
+    return hamilton::test::is_nan(q.x) && hamilton::test::is_nan(q.y) && hamilton::test::is_nan(q.z) && hamilton::test::is_nan(q.w);
 }
 
 }  // namespace hamilton::test

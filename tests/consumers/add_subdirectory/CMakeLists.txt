@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.16)
 project(consumer LANGUAGES CXX)
 add_subdirectory(${HAMILTON_SOURCE_DIR} hamilton)
 add_executable(consumer ${HAMILTON_SOURCE_DIR}/examples/consumer/main.cpp)

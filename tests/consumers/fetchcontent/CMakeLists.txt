@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.16)
 project(consumer LANGUAGES CXX)
 include(FetchContent)
 # A user would give GIT_REPOSITORY and GIT_TAG; a local SOURCE_DIR keeps the test offline.
