@@ -87,16 +87,18 @@ add_subdirectory(fuzz)
 #  - windows_macros: every header after <windows.h>'s function-like min/max macros.
 #  - consumer_warnings: every public function for float, double and long double under the warning
 #    flags of a strict consumer, with -Werror.
+add_library(hamilton_windows_macros OBJECT build_checks/windows_macros.cpp)
+target_link_libraries(hamilton_windows_macros PRIVATE hamilton::hamilton glm::glm hamilton_project_options)
 add_library(hamilton_consumer_warnings OBJECT build_checks/consumer_warnings.cpp)
 target_link_libraries(hamilton_consumer_warnings PRIVATE hamilton::hamilton glm::glm)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(hamilton_consumer_warnings PRIVATE
-    -Werror -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion
+    -Werror -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion -Wfloat-equal
     -Wold-style-cast -Wundef -Wcast-align -Wshadow -Wnull-dereference)
 elseif(MSVC)
   target_compile_options(hamilton_consumer_warnings PRIVATE /W4 /WX)
 endif()
-foreach(_check consumer_warnings)
+foreach(_check windows_macros consumer_warnings)
   add_test(NAME build_${_check}
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target hamilton_${_check})
   set_tests_properties(build_${_check} PROPERTIES LABELS package)

@@ -103,7 +103,16 @@ TEMPLATE_TEST_CASE("converted rotations move converted points exactly as the ori
                 const vec3<T> pb = convert(p, a.system, b.system);
                 // Exact: the conversion only moves and negates components, and rotate's formula is
                 // built from two-term cross products, which commute exactly with that.
-                CHECK(exactly(rotate(qb, pb), convert(rotate(q, p), a.system, b.system)));
+                if (HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH) {
+                    // FMA and fast-math builds: rotate() uses plain products so its loops vectorize,
+                    // and each cross product a b - c d may contract to fma(a, b, -c d), on the
+                    // permuted components differently: equal to a few roundings of |p|.
+                    CHECK(error_ulps_of(quat<T>(rotate(qb, pb), T(0)),
+                                        quat<long double>(ref(convert(rotate(q, p), a.system, b.system)), 0),
+                                        length(ref(p))) <= ulps::arithmetic);
+                } else {
+                    CHECK(exactly(rotate(qb, pb), convert(rotate(q, p), a.system, b.system)));
+                }
                 CHECK(qb.w == q.w);
                 // The quaternion's matrix is M R Mᵀ (to rounding: to_mat3 scales by 2 / |q|², a sum
                 // whose order the permutation changes).

@@ -698,3 +698,120 @@ TEMPLATE_TEST_CASE("hostile values: euler.hpp", "[hostile][euler]", HAMILTON_ALL
 TEMPLATE_TEST_CASE("hostile values: frames.hpp, batch.hpp, io.hpp", "[hostile][frames][batch][io]", HAMILTON_ALL_REAL_TYPES) {
     check(frames_batch_io_table<TestType>());
 }
+
+// ---------------------------------------------------------------------------------------------
+// Limits and hostile inputs found by the engine-builds review: each row failed before its fix.
+namespace {
+
+template <class T>
+table<T> review_table() {
+    using H = h<T>;
+    using Q = quat<T>;
+    using V = vec3<T>;
+    using L = long double;
+    table<T> t;
+    const Q one{}, i{1, 0, 0, 0}, two = Q::real(2), half = Q::real(T(0.5)), zero{0, 0, 0, 0};
+    const Q unit = normalize(Q{1, 2, 3, 4});
+
+    // Parser: the exponent is read exactly, whatever the number of digits before it (the strtod path
+    // is what long double, libc++ and Apple clang take).
+    {
+        const std::string big = "0." + std::string(999999, '0') + "1e10000000";  // 1e9000000
+        const std::string small = "1" + std::string(1000000, '0') + "e-10000000";  // 1e-9000000
+        const parse_result<T> b = from_string<T>(big), s = from_string<T>(small);
+        t.that("from_string(\"0.<999999 zeros>1e10000000\") = out_of_range", Q{}, "out_of_range",
+               !b.value && b.ec == parse_errc::out_of_range);
+        t.that("from_string(\"1<10^6 zeros>e-10000000\") = out_of_range", Q{}, "out_of_range",
+               !s.value && s.ec == parse_errc::out_of_range);
+        const std::string fine = "0." + std::string(999999, '0') + "1e1000000";  // 1
+        const parse_result<T> f = from_string<T>(fine);
+        t.is("from_string(\"0.<999999 zeros>1e1000000\") = 1", f.value.value_or(zero), one, true);
+    }
+
+    // look_rotation: +Y goes toward up's direction for an infinite, a max-sized and a subnormal up.
+    {
+        const V y{0, 1, 0}, fwd{0, 0, -1};
+        const Q a = look_rotation(V{1, 0, 0}, V{0, 0, H::inf}, look_axis::minus_z);
+        t.near("look_rotation(x, (0, 0, inf)): +Y -> z", rotate(a, y), vec3<L>{0, 0, 1}, 4);
+        const Q b = look_rotation(V{1, 0, 0}, V{0, H::max, H::max}, look_axis::minus_z);
+        const L r = std::sqrt(0.5L);
+        t.near("look_rotation(x, max (0, 1, 1)): +Y -> (0, 1, 1)/sqrt2", rotate(b, y), vec3<L>{0, r, r}, 4);
+        const V f{T(0.6), T(0.8), 0};
+        const vec3<L> fl(f), ul{1, -1, 7};
+        const vec3<L> fu = fl / length(fl), perp = ul - dot(ul, fu) * fu;  // +Y goes to up's part perpendicular to forward
+        const Q c = look_rotation(f, V{H::den, -H::den, 7 * H::den}, look_axis::minus_z);
+        // Under fast math the subnormal up reads as zero (denormals-are-zero): the documented
+        // parallel/zero-up answer, from_to(-Z, forward), which still looks along forward.
+        t.near("look_rotation((0.6, 0.8, 0), den (1, -1, 7)): -Z -> forward", rotate(c, fwd), fu, 8);
+        if (!HAMILTON_TEST_FAST_MATH)
+            t.near("look_rotation((0.6, 0.8, 0), den (1, -1, 7)): +Y -> up perpendicular to forward", rotate(c, y),
+                   perp / length(perp), 8);
+        else
+            t.is("fast math: look_rotation((0.6, 0.8, 0), den (1, -1, 7)) = from_to(-Z, forward) (DAZ)", c,
+                 look_rotation(f, V{}, look_axis::minus_z));
+    }
+
+    // pow at the limits: the magnitude is std::pow(|q|, t); the angle t phi has no limit, so the
+    // direction at t = +-inf is the real axis (std::pow(-1, +-inf) = 1 does the same).
+    t.is("pow(1, inf) = 1", pow(one, H::inf), one, true);
+    t.is("pow(1, -inf) = 1", pow(one, -H::inf), one, true);
+    t.is("pow(i, inf) = 1", pow(i, H::inf), one);
+    t.is("pow(-1, -inf) = 1", pow(-one, -H::inf), one);
+    t.is("pow(2, inf) = inf", pow(two, H::inf), Q::real(H::inf));
+    t.is("pow(2, -inf) = 0", pow(two, -H::inf), zero);
+    t.is("pow(0.5, inf) = 0", pow(half, H::inf), zero);
+    t.is("pow(0.5, -inf) = inf", pow(half, -H::inf), Q::real(H::inf));
+    t.is("pow(2 unit, inf) = inf", pow(unit * T(2), H::inf), Q::real(H::inf));
+    t.is("pow(zero, inf) = 0", pow(zero, H::inf), zero);
+    t.is("pow(zero, -inf) = inf", pow(zero, -H::inf), Q::real(H::inf));
+    {
+        // A unit q to a huge power: t phi overflows T; the angle is reduced first, so the result is
+        // finite (its angle has no correct digits at that size, only its length). i, j and -1 have
+        // length exactly 1; normalize(1, 2, 3, 4) is 1 only to rounding, so its length^max is 0 or inf.
+        for (const Q& u : {i, Q{0, 1, 0, 0}, -one}) {
+            const Q p = pow(u, H::max), m = pow(u, -H::max);
+            t.that("pow(exactly unit q, +-max) is finite and unit", p, "finite, |q| = 1 to 4 ulps",
+                   finite(p) && finite(m) && std::fabs(static_cast<L>(length(p)) - 1) <= 4 * static_cast<L>(std::numeric_limits<T>::epsilon()) &&
+                       std::fabs(static_cast<L>(length(m)) - 1) <= 4 * static_cast<L>(std::numeric_limits<T>::epsilon()));
+        }
+        const Q p = pow(unit, H::max);
+        t.that("pow(normalize(1, 2, 3, 4), max) has no NaN", p, "no NaN component",
+               !hamilton::test::is_nan(p.x) && !hamilton::test::is_nan(p.y) && !hamilton::test::is_nan(p.z) && !hamilton::test::is_nan(p.w));
+    }
+
+    // The integrators: finite for finite input, whatever the size of omega dt; dt = 0 is q.
+    {
+        const V huge{H::max, H::max / 2, 0};
+        for (const Q& r : {integrate_world_angular_velocity(unit, huge, T(1)),
+                           integrate_local_angular_velocity(unit, huge, T(1)),
+                           integrate_world_angular_velocity(unit, V{0, 0, T(1e30)}, T(1e30)),
+                           integrate_local_angular_velocity(unit, V{H::max, 0, 0}, H::max)})
+            t.that("integrate_*_angular_velocity(huge omega dt) is finite and unit", r, "finite, unit",
+                   finite(r) && std::fabs(static_cast<L>(length(r)) - 1) <= 4 * static_cast<L>(std::numeric_limits<T>::epsilon()));
+        t.is("integrate_world_angular_velocity(q, (inf, 0, 0), 0) = normalize(q)", integrate_world_angular_velocity(unit, V{H::inf, 0, 0}, T(0)), normalize(unit));
+        t.is("integrate_local_angular_velocity(q, (inf, 0, 0), 0) = normalize(q)", integrate_local_angular_velocity(unit, V{H::inf, 0, 0}, T(0)), normalize(unit));
+        t.is("integrate_world_angular_velocity(q, (1, 2, 3), 0) = normalize(q)", integrate_world_angular_velocity(unit, V{1, 2, 3}, T(0)), normalize(unit));
+    }
+
+    // squad_tangent with a zero key: a zero cur counts as the identity, as normalize(0) does.
+    t.is("squad_tangent(1, 0, i) = squad_tangent(1, 1, i)", squad_tangent(one, zero, i), squad_tangent(one, one, i));
+
+    // to_euler_closest with a NaN reference: no nearest triple exists; the principal to_euler.
+    {
+        const euler_angles<T> nan_ref{H::nan, 0, 0};
+        for (euler_order o : {euler_order::zyx, euler_order::zxz}) {
+            const euler_result<T> c = to_euler_closest(unit, o, euler_frame::intrinsic, nan_ref);
+            const euler_result<T> p = to_euler(unit, o, euler_frame::intrinsic);
+            t.that("to_euler_closest(q, NaN reference) = to_euler(q)", unit, "to_euler(q)",
+                   same(c.angles.a0, p.angles.a0) && same(c.angles.a1, p.angles.a1) &&
+                       same(c.angles.a2, p.angles.a2) && c.gimbal_lock == p.gimbal_lock);
+        }
+    }
+    return t;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("hostile values: limits found by review", "[hostile][review]", HAMILTON_ALL_REAL_TYPES) {
+    check(review_table<TestType>());
+}

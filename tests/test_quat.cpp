@@ -326,7 +326,14 @@ TEMPLATE_TEST_CASE("compound assignment agrees with the binary operators", "[qua
         CHECK(a == p * q);
         a = p;
         a /= q;
-        CHECK(a == p / q);
+        if (HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH) {
+            // FMA and fast-math builds: a /= q and p / q are inlined into different contexts and
+            // contracted (or reassociated) differently, so they agree to the rounding of a
+            // division, not bit for bit.
+            CHECK(error_ulps(a, ref(p / q)) <= ulps::division);
+        } else {
+            CHECK(a == p / q);
+        }
         a = p;
         a *= s;
         CHECK(a == p * s);

@@ -405,9 +405,22 @@ void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy
     bool disjoint = true;
     for (const T* o : outs)
         for (const T* a : ins) disjoint = disjoint && !ranges_overlap(o, n, a, n);
-    if (disjoint && !ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
-        !ranges_overlap(oy, n, oz, n))
-        return map_soa(f, ix, iy, iz, ox, oy, oz, n);
+    const bool outs_disjoint = !ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
+                               !ranges_overlap(oy, n, oz, n);
+    if (disjoint && outs_disjoint) return map_soa(f, ix, iy, iz, ox, oy, oz, n);
+    // Otherwise each output array must be one of the input arrays exactly (output i then aliases
+    // only input i, which map_soa_general reads before it writes) or overlap none of them. A shifted
+    // overlap (out_x = in_x + 1) would read values already overwritten.
+    bool aliasing_ok = outs_disjoint;
+    for (const T* o : outs) {
+        bool exact = false, overlaps = false;
+        for (const T* a : ins) {
+            exact = exact || o == a;
+            overlaps = overlaps || ranges_overlap(o, n, a, n);
+        }
+        aliasing_ok = aliasing_ok && (exact || !overlaps);
+    }
+    HAMILTON_ASSERT(aliasing_ok);
     map_soa_general(f, ix, iy, iz, ox, oy, oz, n);
 }
 
@@ -460,6 +473,8 @@ void rotate(const quat<T>& q, const vec3<T>* in, vec3<T>* out, std::size_t n) no
 /// The structure-of-arrays form of rotate(q, in, out, n): (out_x[i], out_y[i], out_z[i]) =
 /// to_mat3(q) * (in_x[i], in_y[i], in_z[i]). Each output array may be the same array as its input
 /// (in place); otherwise an output must not overlap an input. The three arrays of one side are distinct.
+/// An output array may also be exactly another input array (the inputs permuted); any other overlap,
+/// such as out_x = in_x + 1, fires HAMILTON_ASSERT.
 template <class T>
 void rotate(const quat<T>& q, const T* in_x, const T* in_y, const T* in_z, T* out_x, T* out_y, T* out_z,
             std::size_t n) noexcept {

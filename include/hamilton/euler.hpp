@@ -34,7 +34,7 @@ template <class T>
 struct euler_angles {
     T a0{0}, a1{0}, a2{0};
     friend constexpr bool operator==(const euler_angles& p, const euler_angles& q) noexcept {
-        return p.a0 == q.a0 && p.a1 == q.a1 && p.a2 == q.a2;
+        return detail::equal(p.a0, q.a0) && detail::equal(p.a1, q.a1) && detail::equal(p.a2, q.a2);
     }
     friend constexpr bool operator!=(const euler_angles& p, const euler_angles& q) noexcept { return !(p == q); }
 };
@@ -227,11 +227,14 @@ euler_result<T> to_euler(const quat<T>& q, euler_convention convention) noexcept
 /// Of all triples that rebuild q (both branches, every 2 pi shift of each angle, and at gimbal lock
 /// the whole one-parameter family), the one nearest reference in Euclidean distance; angles are not
 /// range-reduced. Feeding back the previous frame's answer makes an editor's angles continuous:
-/// they never jump by 2 pi or flip to the other branch. gimbal_lock as in to_euler.
+/// they never jump by 2 pi or flip to the other branch. gimbal_lock as in to_euler. A NaN in
+/// reference gives to_euler(q, order, frame).
 template <class T>
 euler_result<T> to_euler_closest(const quat<T>& q, euler_order order, euler_frame frame,
                                  const euler_angles<T>& reference) noexcept {
     using detail::nearest_turn;
+    if (detail::is_nan(reference.a0) || detail::is_nan(reference.a1) || detail::is_nan(reference.a2))
+        return to_euler(q, order, frame);  // no triple is nearest to NaN
     const detail::euler_core<T> r = detail::decompose(q, order, frame);
     if (r.lock) {
         // a1 is fixed; a0 + s a2 = k (mod 2 pi) with s = lock_sign, k = r.t1 (r.t3 is 0). The nearest
@@ -314,6 +317,7 @@ T deg_to_rad(T degrees) noexcept {  // fmod first (exact), so large angles keep 
 // limit_deg]: the rounded product pi<T> * (180 / pi<T>) may exceed 180 by an ulp.
 template <class T>
 T rad_to_deg(T radians, T limit_deg) noexcept {
+    if (is_nan(radians)) return radians;  // before the comparisons: -ffinite-math-only
     const T d = radians * (T(180) / detail::pi<T>);
     return d > limit_deg ? limit_deg : d < -limit_deg ? -limit_deg : d;
 }
@@ -336,6 +340,7 @@ vec3<T> to_unity_euler_deg(const quat<T>& q) noexcept {
     const euler_result<T> r = to_euler(q, euler_order::yxz, euler_frame::intrinsic);
     const auto positive = [](T radians) {
         T d = detail::rad_to_deg(radians, T(180));
+        if (detail::is_nan(d)) return d;
         if (d < T(0)) d += T(360);
         return d >= T(360) ? T(0) : d;  // -tiny + 360 may round to 360
     };
@@ -366,7 +371,7 @@ unreal_rotator<T> to_unreal_rotator(const quat<T>& q) noexcept {
     const euler_result<T> r = to_euler(q, euler_order::zyx, euler_frame::intrinsic);
     using detail::rad_to_deg;
     // roll = -a2 lies in [-pi, pi); its one value outside (-pi, pi], -pi, is the same as pi.
-    const T roll = r.angles.a2 == detail::pi<T> ? detail::pi<T> : -r.angles.a2;
+    const T roll = detail::equal(r.angles.a2, detail::pi<T>) ? detail::pi<T> : -r.angles.a2;
     return {rad_to_deg(-r.angles.a1, T(90)), rad_to_deg(r.angles.a0, T(180)), rad_to_deg(roll, T(180))};
 }
 

@@ -122,20 +122,18 @@ constexpr handedness handedness_of(const coordinate_system& s) noexcept {
 /// M maps from.right to to.right, from.up to to.up, from.forward to to.forward). Both valid.
 template <class T>
 constexpr mat3<T> basis_change(const coordinate_system& from, const coordinate_system& to) noexcept {
-    auto image = [&](signed_axis world) {  // where `from`'s world axis goes
-        vec3<T> e = to_vector<T>(world), out;
-        detail::put(out, to.right, detail::along(e, from.right));
-        detail::put(out, to.up, detail::along(e, from.up));
-        detail::put(out, to.forward, detail::along(e, from.forward));
-        return out;
-    };
+    auto image = [&](signed_axis world) { return convert(to_vector<T>(world), from, to); };  // where `from`'s world axis goes
     return {image(signed_axis::pos_x), image(signed_axis::pos_y), image(signed_axis::pos_z)};
 }
 
 /// A point, direction, velocity or any other polar vector given in `from`, in `to`'s coordinates:
-/// M v, exact (components are only moved and negated). Both systems valid.
+/// M v, exact (components are only moved and negated). Precondition: both systems valid
+/// (HAMILTON_ASSERT(is_valid(...))); an invalid one gives a NaN vector, and so NaN from every
+/// convert overload and basis_change.
 template <class T>
 constexpr vec3<T> convert(const vec3<T>& v, const coordinate_system& from, const coordinate_system& to) noexcept {
+    HAMILTON_ASSERT(is_valid(from) && is_valid(to));
+    if (!is_valid(from) || !is_valid(to)) return {detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>()};
     vec3<T> out;
     detail::put(out, to.right, detail::along(v, from.right));
     detail::put(out, to.up, detail::along(v, from.up));
@@ -155,7 +153,8 @@ constexpr vec3<T> convert_axial(const vec3<T>& v, const coordinate_system& from,
 /// quaternion of M R Mᵀ. convert(q) rotates convert(p) to convert(rotate(q, p)). Exact.
 template <class T>
 constexpr quat<T> convert(const quat<T>& q, const coordinate_system& from, const coordinate_system& to) noexcept {
-    return {convert_axial(vector(q), from, to), q.w};
+    const vec3<T> v = convert_axial(vector(q), from, to);  // asserts is_valid(from) and is_valid(to)
+    return {v, is_valid(from) && is_valid(to) ? q.w : detail::quiet_nan<T>()};
 }
 
 /// A linear map given in `from` (rotation, scale, inertia tensor), in `to`'s coordinates: M A Mᵀ. Exact.
@@ -165,7 +164,7 @@ constexpr mat3<T> convert(const mat3<T>& a, const coordinate_system& from, const
     // not multiplied out, so no 0 · x terms); then M maps it.
     auto column = [&](signed_axis world) {
         const vec3<T> s = convert(to_vector<T>(world), to, from);
-        const vec3<T> c = s.x != T(0) ? a.column(0) * s.x : s.y != T(0) ? a.column(1) * s.y : a.column(2) * s.z;
+        const vec3<T> c = !detail::is_zero(s.x) ? a.column(0) * s.x : !detail::is_zero(s.y) ? a.column(1) * s.y : a.column(2) * s.z;
         return convert(c, from, to);
     };
     return {column(signed_axis::pos_x), column(signed_axis::pos_y), column(signed_axis::pos_z)};

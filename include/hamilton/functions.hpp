@@ -27,7 +27,7 @@ T sinc(T theta) noexcept {
 // not inf + NaN i).
 template <class T>
 vec3<T> scale_keep_zero(const vec3<T>& v, T s) noexcept {
-    auto f = [s](T c) { return c == T(0) ? c : c * s; };
+    auto f = [s](T c) { return is_zero(c) ? c : c * s; };
     return {f(v.x), f(v.y), f(v.z)};
 }
 
@@ -51,7 +51,7 @@ split_length<T> split(const quat<T>& q) noexcept {
 template <class T>
 bool length_in_range(const quat<T>& q) noexcept {
     const T m = max_abs(q);
-    return !(m > square_range<T>::limit || m < T(1) / square_range<T>::limit) || m == T(0) || is_inf(m);
+    return !(m > square_range<T>::limit || m < T(1) / square_range<T>::limit) || is_zero(m) || is_inf(m);
 }
 
 // ln |q|. Near |q| = 1, ln |q| = ½ log1p(|q|² - 1) with |q|² - 1 = (w - 1)(w + 1) + |v|²: the
@@ -81,6 +81,45 @@ T length_pow(const quat<T>& q, T t) noexcept {
     return std::pow(s.u, t) * std::exp2(et) * (T(1) + err * ln2<T>);
 }
 
+
+// The principal logarithm for q without NaN and with max_abs(q) <= max / 4 or infinite (log()
+// handles the rest). Never recursive, so no input can make log() recurse.
+template <class T>
+quat<T> log_core(const quat<T>& q) noexcept {
+    const vec3<T> v = vector(q);
+    const T theta = length(v);
+    const T re = log_length(q);
+    if (is_zero(theta)) return {q.w < T(0) ? pi<T> : T(0), T(0), T(0), re};
+    // (v / θ) atan2(θ, w): no 0/0, and accurate for tiny θ, where atan2 ≈ θ / w.
+    return {normalize(v) * std::atan2(theta, q.w), re};
+}
+
+// The angle a b for finite a and b; where a b overflows, a finite angle congruent to it mod period
+// (> 0): then the smaller factor y is above 1 in magnitude and a b = (x mod (period / |y|)) |y| up to
+// the rounding of period / |y|. No digit of such an angle is meaningful; the point is that it is finite.
+template <class T>
+T product_mod(T a, T b, T period) noexcept {
+    const T p = a * b;
+    if (is_finite(p)) return p;
+    const T x = abs(a) < abs(b) ? b : a, y = abs(a) < abs(b) ? a : b;
+    return std::fmod(x, period / abs(y)) * abs(y) * (y < T(0) ? T(-1) : T(1));
+}
+
+// q^t for q without NaN, max_abs(q) <= max / 4 or infinite, and finite t other than 0 and 1 (pow()
+// handles the rest). Never recursive.
+template <class T>
+quat<T> pow_core(const quat<T>& q, T t) noexcept {
+    if (is_zero(max_abs(q))) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
+    const vec3<T> v = vector(q);
+    const T theta = length(v);
+    // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
+    // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
+    const T mag = length_pow(q, t);
+    const T phi = std::atan2(theta, q.w);
+    const T tphi = product_mod(t, phi, T(2) * pi<T>);
+    const vec3<T> axis = theta > T(0) ? normalize(v) : vec3<T>{q.w < T(0) ? T(1) : T(0), T(0), T(0)};
+    return {scale_keep_zero(axis * std::sin(tphi), mag), mag * std::cos(tphi)};
+}
 }  // namespace detail
 
 /// e^q = e^w (cos θ + v̂ sin θ) for any quaternion (section 12). For a pure q = (θ/2) û this is the
@@ -104,48 +143,42 @@ template <class T>
 quat<T> log(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     const T m = detail::max_abs(q);
-    if (m > std::numeric_limits<T>::max() / 4 && !detail::is_inf(m)) {
+    if (m > (std::numeric_limits<T>::max)() / 4 && detail::is_finite(m)) {
         // |q| or |v| could overflow (finite q near the top of the range): log q = log(q / 2) + ln 2.
-        quat<T> r = log(q * T(0.5));
-        r.w += std::log(T(2));
+        // One halving brings every component below max / 4, so log_core takes no such branch.
+        quat<T> r = detail::log_core(q * T(0.5));
+        r.w += detail::ln2<T>;
         return r;
     }
-    const vec3<T> v = vector(q);
-    const T theta = length(v);
-    const T re = detail::log_length(q);
-    if (theta == T(0)) return {q.w < T(0) ? detail::pi<T> : T(0), T(0), T(0), re};
-    // (v / θ) atan2(θ, w): no 0/0, and accurate for tiny θ, where atan2 ≈ θ / w.
-    return {normalize(v) * std::atan2(theta, q.w), re};
+    return detail::log_core(q);
 }
 
 /// q^t = exp(t log q) for real t, on the principal branch of log: |q|^t (cos tφ + v̂ sin tφ) with
 /// φ = atan2(|v|, w) in [0, π] (v̂ = i for a negative real q, as in log). pow(q, 0) = 1 for every q
 /// (as std::pow), pow(q, 1) = q, pow(0, t > 0) = 0, pow(0, t < 0) = +inf; other NaN in gives NaN out.
-/// pow(q, 0.5) agrees with sqrt(q) to rounding. Infinite components follow IEEE arithmetic on the
-/// polar form (components may be ±inf where the exact limit has 0); sqrt treats them exactly.
+/// t = ±inf: the real std::pow(|q|, t) (0, 1 or +inf), since tφ has no limit; std::pow(-1, ±inf) = 1
+/// is the same rule. Where tφ overflows (a huge t) the angle is reduced mod 2π first: the result has
+/// length |q|^t, and its direction no correct digits. pow(q, 0.5) agrees with sqrt(q) to rounding.
+/// Infinite components follow IEEE arithmetic on the polar form (components may be ±inf where the
+/// exact limit has 0); sqrt treats them exactly.
 template <class T, class S, detail::if_scalar<S> = 0>
 quat<T> pow(const quat<T>& q, S exponent) noexcept {
     const T t = static_cast<T>(exponent);
-    if (t == T(0)) return quat<T>{};
-    if (detail::has_nan(q) || detail::is_nan(t)) return detail::nan_quat<T>();
-    if (t == T(1)) return q;
+    // NaN first: under -ffinite-math-only a comparison with NaN may come out true.
+    if (detail::is_nan(t)) return detail::nan_quat<T>();
+    if (detail::is_zero(t)) return quat<T>{};
+    if (detail::has_nan(q)) return detail::nan_quat<T>();
+    if (detail::equal(t, T(1))) return q;
+    if (detail::is_inf(t)) return quat<T>::real(std::pow(length(q), t));
     const T m = detail::max_abs(q);
-    if (m > std::numeric_limits<T>::max() / 4 && !detail::is_inf(m)) {
-        // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t.
-        const quat<T> h = pow(q * T(0.5), t);
+    if (m > (std::numeric_limits<T>::max)() / 4 && detail::is_finite(m)) {
+        // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t. One
+        // halving brings every component below max / 4, so pow_core takes no such branch.
+        const quat<T> h = detail::pow_core(q * T(0.5), t);
         const T f = std::pow(T(2), t);
         return {detail::scale_keep_zero(vector(h), f), h.w * f};
     }
-    if (detail::max_abs(q) == T(0)) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
-    const vec3<T> v = vector(q);
-    const T theta = length(v);
-    // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
-    // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
-    const T mag = detail::length_pow(q, t);
-    const T phi = std::atan2(theta, q.w);
-    const T tphi = t * phi;
-    const vec3<T> axis = theta > T(0) ? normalize(v) : vec3<T>{q.w < T(0) ? T(1) : T(0), T(0), T(0)};
-    return {detail::scale_keep_zero(axis * std::sin(tphi), mag), mag * std::cos(tphi)};
+    return detail::pow_core(q, t);
 }
 
 /// The square root by the document's branch rule (section 11, step 2): the root with positive real
@@ -156,11 +189,11 @@ template <class T>
 quat<T> sqrt(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     const T m = detail::max_abs(q);
-    if (m == T(0)) return {T(0), T(0), T(0), T(0)};
+    if (detail::is_zero(m)) return {T(0), T(0), T(0), T(0)};
     if (detail::is_inf(m)) {
         const quat<T> s = sqrt(normalize(q));
         const T inf = std::numeric_limits<T>::infinity();
-        return {detail::scale_keep_zero(vector(s), inf), s.w == T(0) ? T(0) : inf};
+        return {detail::scale_keep_zero(vector(s), inf), detail::is_zero(s.w) ? T(0) : inf};
     }
     if (m > detail::square_range<T>::limit || m < T(1) / detail::square_range<T>::limit) {
         // sqrt(4^-k q) 2^k: an exact rescaling that keeps tiny (denormal) and huge q accurate.
@@ -180,7 +213,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
     // its real part is |v| / (2t) because (r + w)(r - w) = |v|².
     const T t = std::sqrt((r - q.w) / T(2));
     const T nv = length(v);
-    if (nv == T(0)) return {t, T(0), T(0), T(0)};  // q = -r: every root is pure; choose +√r i
+    if (detail::is_zero(nv)) return {t, T(0), T(0), T(0)};  // q = -r: every root is pure; choose +√r i
     return {(v / nv) * t, nv / (T(2) * t)};
 }
 

@@ -37,7 +37,7 @@ template <class T>
 inline quat<T> arc_point(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
     const quat<T> e = d - dot(p, d) * p;
     const T sin_omega = length(e);
-    if (sin_omega == T(0)) return p;
+    if (detail::is_zero(sin_omega)) return p;
     const T h = s * std::atan2(sin_omega, c);
     return std::cos(h) * p + std::sin(h) * (e / sin_omega);
 }
@@ -58,7 +58,9 @@ constexpr quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
 /// extrapolates along the same arc. NaN in (a, b or t), NaN out.
 template <class T>
 inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
-    if (detail::is_nan(t)) return detail::nan_quat<T>();  // a == b would otherwise ignore t
+    // NaN in, NaN out, read from the bits (a == b would otherwise ignore t, and under
+    // -ffinite-math-only the comparisons below could not see a NaN in a or b).
+    if (detail::is_nan(t) || detail::has_nan(unit_a) || detail::has_nan(unit_b)) return detail::nan_quat<T>();
     const T c = dot(unit_a, unit_b);
     // Evaluate from the nearer end so both endpoints are exact and the formula is symmetric.
     const bool from_b = t > T(0.5);
@@ -105,9 +107,11 @@ quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
 /// The squad control point (Shoemake) of key cur between keys prev and next:
 /// cur exp(-(log(cur^-1 next) + log(cur^-1 prev)) / 4), with prev and next first given the sign nearest
 /// cur. Evenly spaced keys on one great arc give cur itself (GLM's intermediate() gives 0 there).
-/// For the first or last key pass the key itself as prev or next. Unit inputs, unit result.
+/// For the first or last key pass the key itself as prev or next. Unit inputs, unit result; a zero
+/// cur counts as the identity (as normalize(0) is), a zero prev or next adds no tangent.
 template <class T>
 quat<T> squad_tangent(const quat<T>& unit_prev, const quat<T>& unit_cur, const quat<T>& unit_next) noexcept {
+    if (unit_cur == quat<T>{0, 0, 0, 0}) return squad_tangent(unit_prev, quat<T>{}, unit_next);
     const quat<T> inv = conjugate(unit_cur);
     // Only the vector parts: a unit quaternion's log is pure, and keeping ln|q| (rounding noise) would
     // scale the result off the unit sphere.
@@ -132,13 +136,32 @@ quat<T> squad(const quat<T>& unit_q0, const quat<T>& unit_q1, const quat<T>& uni
     return slerp_no_flip(slerp_no_flip(unit_q0, q1, t), slerp_no_flip(s0, s1, t), T(2) * t * (T(1) - t));
 }
 
+namespace detail {
+// |ω| dt, reduced mod 4π (the period of exp(θ/2) in θ) where it overflows, also where |ω| itself
+// does (ω = max (1, 1, 0)): then |ω| = m |ω / m| with m = max_abs(ω). An infinite ω or dt gives an
+// infinite angle (or NaN), so the rotation is NaN: there is no angle to turn by.
+template <class T>
+T turn_angle(const vec3<T>& omega, T dt) noexcept {
+    const T len = length(omega);
+    if (!is_finite(dt)) return len * dt;
+    if (is_finite(len)) return product_mod(len, dt, T(4) * pi<T>);
+    const T m = max_abs(omega.x, omega.y, omega.z);
+    if (!is_finite(m)) return len * dt;
+    const T r = length(omega / m), rdt = r * dt;  // r in [1, √3]
+    return product_mod(m, is_finite(rdt) ? rdt : dt, T(4) * pi<T>);
+}
+}  // namespace detail
+
 /// The orientation after turning unit q for dt seconds at the constant angular velocity
 /// world_angular_velocity (rad/s, about world axes, right-hand rule): exp(ω dt / 2) q, renormalized.
-/// Exact for constant ω (no first-order error); ω = 0 gives q. Negative dt turns back.
+/// Exact for constant ω (no first-order error); ω = 0 or dt = 0 gives q (also for an infinite ω).
+/// Negative dt turns back. Finite for finite input: where |ω| dt overflows, the angle is reduced
+/// mod 4π first (its digits are meaningless there, the result is still a unit quaternion).
 template <class T>
 quat<T> integrate_world_angular_velocity(const quat<T>& unit_q, const vec3<T>& world_angular_velocity,
                                          T dt) noexcept {
-    return normalize(from_axis_angle(world_angular_velocity, length(world_angular_velocity) * dt) * unit_q);
+    if (detail::is_zero(dt) && !detail::has_nan(world_angular_velocity)) return normalize(unit_q);
+    return normalize(from_axis_angle(world_angular_velocity, detail::turn_angle(world_angular_velocity, dt)) * unit_q);
 }
 
 /// As integrate_world_angular_velocity, for an angular velocity about the body's own (local) axes:
@@ -146,7 +169,8 @@ quat<T> integrate_world_angular_velocity(const quat<T>& unit_q, const vec3<T>& w
 template <class T>
 quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& local_angular_velocity,
                                          T dt) noexcept {
-    return normalize(unit_q * from_axis_angle(local_angular_velocity, length(local_angular_velocity) * dt));
+    if (detail::is_zero(dt) && !detail::has_nan(local_angular_velocity)) return normalize(unit_q);
+    return normalize(unit_q * from_axis_angle(local_angular_velocity, detail::turn_angle(local_angular_velocity, dt)));
 }
 
 namespace detail {

@@ -50,6 +50,15 @@
 #include "detail/config.hpp"
 #include "quat.hpp"
 
+// MinGW: long double is the 80-bit x87 format, which msvcrt's printf/strtold treat as double.
+// MinGW-w64's libstdc++ selects MinGW's own stdio (__USE_MINGW_ANSI_STDIO=1), which handles it; a
+// project that turns that off would get wrong long double text, so it is refused.
+#if defined(__MINGW32__) && defined(__USE_MINGW_ANSI_STDIO)
+#if !__USE_MINGW_ANSI_STDIO
+#error "hamilton/io.hpp: __USE_MINGW_ANSI_STDIO=0 selects msvcrt's printf, which cannot read or write MinGW's 80-bit long double"
+#endif
+#endif
+
 // 1 when the standard library has floating-point std::to_chars/std::from_chars (libstdc++ 11+,
 // MSVC 2019+); may be predefined to 0 to force the printf/strtod paths.
 #ifndef HAMILTON_IO_CHARCONV
@@ -226,12 +235,15 @@ parse_errc read_real_strto(const char* first, const char* last, T& out) noexcept
     const long long shift = static_cast<long long>(pending_zeros);  // trailing zeros dropped
     if (n == 0) { out = T(0); return parse_errc::ok; }
     long long e = 0;
-    if (p != last) {  // exponent: saturate, any value beyond ±10^6 is out of range anyway
+    if (p != last) {
+        // The exponent saturates at 10^17: past every digit count a text can have (frac and shift
+        // count characters), so e - frac + shift stays exact, and a saturated e is out of range
+        // whatever the digits before it (10^6 was not: "0.<10^6 zeros>1e10000000" read as 1).
         ++p;
         bool neg = false;
         if (*p == '+' || *p == '-') neg = *p++ == '-';
         for (; p != last; ++p)
-            if (e < 1000000) e = e * 10 + (*p - '0');
+            if (e < 100000000000000000LL) e = e * 10 + (*p - '0');
         if (neg) e = -e;
     }
     long long exp10 = e - frac + shift;
@@ -244,7 +256,7 @@ parse_errc read_real_strto(const char* first, const char* last, T& out) noexcept
     errno = saved;
     if (end == buf) return parse_errc::unexpected_character;  // cannot happen: digits only
     // Subnormal results may set ERANGE; only overflow (inf) and underflow to zero are errors.
-    if (std::isinf(v) || v == T(0)) return parse_errc::out_of_range;
+    if (detail::is_inf(v) || detail::is_zero(v)) return parse_errc::out_of_range;
     out = v;
     return parse_errc::ok;
 }
@@ -302,7 +314,7 @@ std::to_chars_result write_real_printf(char* first, char* last, T v) noexcept {
     using lim = std::numeric_limits<T>;
     char buf[max_number_chars<T> + 16];
     std::size_t n = 0;
-    for (int prec = std::fabs(v) < lim::min() ? 1 : lim::digits10; prec <= lim::max_digits10; ++prec) {
+    for (int prec = std::fabs(v) < (lim::min)() ? 1 : lim::digits10; prec <= lim::max_digits10; ++prec) {
         const int len = std::snprintf(buf, sizeof buf, "%.*Lg", prec, static_cast<long double>(v));
         if (len <= 0 || static_cast<std::size_t>(len) >= sizeof buf) continue;
         n = fix_decimal_point(buf, static_cast<std::size_t>(len), std::localeconv()->decimal_point);
@@ -448,7 +460,7 @@ parse_outcome<T> parse(const char* first, const char* last) noexcept {
 template <class T>
 bool same_text_value(T a, T b) noexcept {
     if (std::signbit(a) != std::signbit(b)) return false;
-    return a == b || (std::isnan(a) && std::isnan(b));
+    return detail::equal(a, b) || (detail::is_nan(a) && detail::is_nan(b));
 }
 
 }  // namespace detail
@@ -465,17 +477,17 @@ std::to_chars_result to_chars(char* first, char* last, const quat<T>& q) noexcep
     for (int n = 0; n < 4 && out.ok; ++n) {
         const T c = coord[n];
         const bool neg = std::signbit(c);
-        if (c == T(0) && !neg) continue;  // +0 is left out
+        if (detail::is_zero(c) && !neg) continue;  // +0 is left out
         if (any) out.put(neg ? " - " : " + ");
         else if (neg) out.put('-');
         any = true;
         const T mag = std::fabs(c);
-        if (n > 0 && mag == T(1)) {
+        if (n > 0 && detail::equal(mag, T(1))) {
             out.put(unit[n]);
             continue;
         }
-        if (std::isnan(mag) || std::isinf(mag)) {
-            out.put(std::isnan(mag) ? "nan" : "inf");
+        if (detail::is_nan(mag) || detail::is_inf(mag)) {
+            out.put(detail::is_nan(mag) ? "nan" : "inf");
             if (n > 0) out.put(' ');
         } else {
             const std::to_chars_result r = detail::write_real(out.p, out.last, mag);

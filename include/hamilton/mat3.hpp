@@ -56,7 +56,7 @@ struct mat3 {
     friend constexpr mat3 operator*(T s, const mat3& m) noexcept { return m * s; }
     friend constexpr bool operator==(const mat3& a, const mat3& b) noexcept {
         for (std::size_t i = 0; i < 9; ++i)
-            if (a.data[i] != b.data[i]) return false;
+            if (!detail::equal(a.data[i], b.data[i])) return false;
         return true;
     }
     friend constexpr bool operator!=(const mat3& a, const mat3& b) noexcept { return !(a == b); }

@@ -54,7 +54,7 @@ struct mat4 {
     }
     friend constexpr bool operator==(const mat4& a, const mat4& b) noexcept {
         for (std::size_t i = 0; i < 16; ++i)
-            if (a.data[i] != b.data[i]) return false;
+            if (!detail::equal(a.data[i], b.data[i])) return false;
         return true;
     }
     friend constexpr bool operator!=(const mat4& a, const mat4& b) noexcept { return !(a == b); }

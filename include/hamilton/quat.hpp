@@ -72,12 +72,12 @@ struct quat {
     friend constexpr quat operator*(T s, const quat& q) noexcept { return {s * q.x, s * q.y, s * q.z, s * q.w}; }
     /// q / s; division by a zero scalar gives a NaN quaternion, like division by a zero quaternion.
     friend constexpr quat operator/(const quat& q, T s) noexcept {
-        if (s == T(0)) return {detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>()};
+        if (detail::is_zero(s)) return {detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>(), detail::quiet_nan<T>()};
         return {q.x / s, q.y / s, q.z / s, q.w / s};
     }
     /// Exact comparison of every component: -0 == 0, NaN != NaN, and q != -q.
     friend constexpr bool operator==(const quat& a, const quat& b) noexcept {
-        return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
+        return detail::equal(a.x, b.x) && detail::equal(a.y, b.y) && detail::equal(a.z, b.z) && detail::equal(a.w, b.w);
     }
     friend constexpr bool operator!=(const quat& a, const quat& b) noexcept { return !(a == b); }
 };
@@ -168,7 +168,7 @@ template <class T>
 std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
     if (has_nan(q)) return std::nullopt;
     const T m = max_abs(q);
-    if (m == T(0)) return std::nullopt;
+    if (detail::is_zero(m)) return std::nullopt;
     if (is_inf(m)) {
         auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
         return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
@@ -214,7 +214,7 @@ template <class T>
 constexpr std::optional<quat<T>> try_inverse(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return std::nullopt;
     const T m = detail::max_abs(q);
-    if (m == T(0)) return std::nullopt;
+    if (detail::is_zero(m)) return std::nullopt;
     if (detail::is_inf(m)) return quat<T>{T(0), T(0), T(0), T(0)};
     // q^-1 = s (s q)̄ / |s q|², with s a power of two that keeps |s q|² in range.
     const T s = detail::square_scale(m);

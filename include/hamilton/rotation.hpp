@@ -89,7 +89,7 @@ constexpr mat3<T> to_mat3(const quat<T>& q_any) noexcept {
     // An exact power-of-two rescaling keeps |q|² in range for every finite q.
     const quat<T> q = q_any * detail::square_scale(detail::max_abs(q_any));
     const T n = length_squared(q);
-    return detail::rotation_matrix(q, (n == T(0) || detail::is_inf(n)) ? detail::quiet_nan<T>() : T(2) / n);
+    return detail::rotation_matrix(q, (detail::is_zero(n) || detail::is_inf(n)) ? detail::quiet_nan<T>() : T(2) / n);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
@@ -119,7 +119,7 @@ axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
     const vec3<T> v = flip ? -vector(qs) : vector(qs);
     const T w = flip ? -qs.w : qs.w;
     const T s = length(v);
-    if (s == T(0)) return {};
+    if (detail::is_zero(s)) return {};
     // atan2 and not acos(w) or asin(s): acos(w) has an absolute error of sqrt(ε) near w = 1 (a 1e-7 rad
     // rotation in float has w == 1 exactly), asin(s) loses digits near s = 1; atan2 of the two is
     // accurate to a few ulps at every angle, and needs no |q| = 1.
@@ -254,9 +254,14 @@ quat<T> look_rotation(const vec3<T>& forward, const vec3<T>& up, look_axis axis)
     if (detail::has_nan(forward) || detail::has_nan(up)) return detail::nan_quat<T>();
     const vec3<T> f = normalize(forward);
     if (f == vec3<T>{}) return {};
-    const vec3<T> r = detail::cross_rounded(f, up);  // right for minus_z, left for plus_z (times |up|)
+    // An infinite, huge or tiny up is normalized first, so it keeps its direction (its cross product
+    // would overflow to inf or underflow to 0); any other up is used as given, which rounds once less.
+    const T mu = detail::max_abs(up.x, up.y, up.z);
+    const bool rescale = mu > detail::square_range<T>::limit || mu < T(1) / detail::square_range<T>::limit;
+    const vec3<T> u = rescale ? normalize(up) : up;
+    const vec3<T> r = detail::cross_rounded(f, u);  // right for minus_z, left for plus_z (times |u|)
     const T lr = length(r);
-    if (!(lr > std::numeric_limits<T>::epsilon() * length(up))) {  // also a zero up
+    if (!(lr > std::numeric_limits<T>::epsilon() * length(u))) {  // also a zero up
         const vec3<T> local_forward{T(0), T(0), axis == look_axis::minus_z ? T(-1) : T(1)};
         const quat<T> q = from_to(local_forward, f);
         return q.w < T(0) ? -q : q;
@@ -283,7 +288,9 @@ T angle_between(const quat<T>& unit_a, const quat<T>& unit_b) noexcept {
 /// <= tolerance_rad. q and -q compare equal; a NaN component compares unequal to everything.
 template <class T>
 bool same_rotation(const quat<T>& unit_a, const quat<T>& unit_b, T tolerance_rad) noexcept {
-    return angle_between(unit_a, unit_b) <= tolerance_rad;
+    const T angle = angle_between(unit_a, unit_b);
+    // NaN read from the bits: under -ffinite-math-only NaN <= x may come out true.
+    return !detail::is_nan(angle) && !detail::is_nan(tolerance_rad) && angle <= tolerance_rad;
 }
 
 /// The two factors of swing_twist().

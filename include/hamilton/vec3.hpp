@@ -40,7 +40,7 @@ struct vec3 {
     friend constexpr vec3 operator/(const vec3& a, T s) noexcept { return {a.x / s, a.y / s, a.z / s}; }
     /// Exact comparison of every component (NaN != NaN).
     friend constexpr bool operator==(const vec3& a, const vec3& b) noexcept {
-        return a.x == b.x && a.y == b.y && a.z == b.z;
+        return detail::equal(a.x, b.x) && detail::equal(a.y, b.y) && detail::equal(a.z, b.z);
     }
     friend constexpr bool operator!=(const vec3& a, const vec3& b) noexcept { return !(a == b); }
 };
@@ -56,13 +56,15 @@ constexpr T dot(const vec3<T>& a, const vec3<T>& b) noexcept {
 
 namespace detail {
 // x, which the compiler may not fuse into a neighbouring add as an FMA. Contracted (g++ contracts
-// across statements whenever the target has FMA, -std=c++17 included; clang within one expression),
+// across statements whenever the target has FMA, -std=c++17 included; clang within one expression,
+// and across statements with -ffp-contract=fast, which also ignores #pragma clang fp contract),
 // a b - c d is fma(a, b, -(c d)): not 0 when a b == c d, not the negation of c d - a b, and fused
-// differently in different inlining contexts. g++ 12's __builtin_assoc_barrier does not survive its
-// vectorizer, so g++ on an FMA target gets an empty asm (which also keeps these few operations
-// scalar); clang 15's barrier holds; clang 14's default contraction stays inside one expression, so
-// the caller's separate statements suffice. Constant evaluation never contracts.
-#if defined(__GNUC__) && !defined(__clang__) && (defined(__FMA__) || defined(__aarch64__))
+// differently in different inlining contexts. Both compilers get an empty asm that takes x in a
+// vector register (it emits no instruction, and keeps these few operations scalar): g++ 12's
+// __builtin_assoc_barrier does not survive its vectorizer, and clang 14 has none. Constant
+// evaluation never contracts; x87 long double has no FMA.
+#if defined(__GNUC__) && (defined(__FMA__) || defined(__aarch64__)) && (defined(__x86_64__) || defined(__i386__) || defined(__aarch64__))
+#define HAMILTON_DETAIL_OPAQUE_FP 1
 template <class T>
 inline void opaque(T& x) noexcept {  // float or double, in a vector register; emits no instruction
 #if defined(__aarch64__)
@@ -71,11 +73,13 @@ inline void opaque(T& x) noexcept {  // float or double, in a vector register; e
     asm("" : "+x"(x));
 #endif
 }
+#else
+#define HAMILTON_DETAIL_OPAQUE_FP 0
 #endif
 template <class T>
 constexpr T rounded(T x) noexcept {
-#if defined(__GNUC__) && !defined(__clang__) && (defined(__FMA__) || defined(__aarch64__))
-    if constexpr (!std::is_same_v<T, long double>) {  // no FMA for x87 long double
+#if HAMILTON_DETAIL_OPAQUE_FP
+    if constexpr (!std::is_same_v<T, long double> || sizeof(long double) == sizeof(double)) {
         if (!__builtin_is_constant_evaluated()) opaque(x);
     }
     return x;
@@ -143,7 +147,7 @@ inline T length(const vec3<T>& v) noexcept {
     const T n = length_squared(v);
     if (detail::squares_in_range(n)) return std::sqrt(n);  // the common case: no rescaling needed
     const T m = detail::max_abs(v.x, v.y, v.z);
-    if (detail::is_inf(m)) return (v.x != v.x || v.y != v.y || v.z != v.z) ? m - m : m;
+    if (detail::is_inf(m)) return (detail::is_nan(v.x) || detail::is_nan(v.y) || detail::is_nan(v.z)) ? m - m : m;
     const T s = detail::square_scale(m);
     return std::sqrt(length_squared(v * s)) / s;
 }
@@ -154,7 +158,7 @@ namespace detail {
 template <class T>
 vec3<T> normalize_guarded(const vec3<T>& v) noexcept {
     const T m = max_abs(v.x, v.y, v.z);
-    if (m == T(0)) return v;
+    if (detail::is_zero(m)) return v;
     if (is_inf(m)) {  // direction of the infinite components, NaN if any is NaN
         auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : c - c; };
         return normalize_guarded(vec3<T>{unit(v.x), unit(v.y), unit(v.z)});

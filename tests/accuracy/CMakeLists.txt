@@ -25,16 +25,19 @@ endif()
 add_test(NAME accuracy_quick COMMAND accuracy)
 set_tests_properties(accuracy_quick PROPERTIES LABELS accuracy TIMEOUT 120)
 
-# -ffast-math: hamilton refuses it (detail/config.hpp) because it deletes the NaN/infinity checks
-# and lets the compiler reassociate the small-angle and cancellation-free formulas. These tests run
-# the compiler directly: without HAMILTON_ALLOW_FAST_MATH the TU must fail with hamilton's message,
-# with it the TU must compile. (docs/accuracy.md lists what breaks when a user opts in.)
+# Fast math is supported (config.hpp): the headers compile under -ffast-math, -Ofast and
+# -ffinite-math-only with no macro, and HAMILTON_REFUSE_FAST_MATH turns the build into hamilton's
+# #error. These tests run the compiler directly on fast_math_tu.cpp in each mode. (The whole suite
+# runs under -ffast-math in the test-fast-math and test-clang-fast-math presets.)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(_fm_cmd ${CMAKE_CXX_COMPILER} -std=c++17 -ffast-math -fsyntax-only
+  set(_fm_cmd ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -Werror -Wall -Wextra
       -I${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/fast_math_tu.cpp)
-  add_test(NAME fast_math_refused COMMAND ${_fm_cmd})
-  set_tests_properties(fast_math_refused PROPERTIES LABELS accuracy
-                       PASS_REGULAR_EXPRESSION "hamilton: -ffast-math removes the NaN/infinity handling")
-  add_test(NAME fast_math_allowed COMMAND ${_fm_cmd} -DHAMILTON_ALLOW_FAST_MATH)
-  set_tests_properties(fast_math_allowed PROPERTIES LABELS accuracy)
+  foreach(_mode ffast-math Ofast ffinite-math-only)
+    string(MAKE_C_IDENTIFIER ${_mode} _id)
+    add_test(NAME fast_math_compiles_${_id} COMMAND ${_fm_cmd} -${_mode})
+    set_tests_properties(fast_math_compiles_${_id} PROPERTIES LABELS accuracy)
+  endforeach()
+  add_test(NAME fast_math_refused_on_request COMMAND ${_fm_cmd} -ffast-math -DHAMILTON_REFUSE_FAST_MATH)
+  set_tests_properties(fast_math_refused_on_request PROPERTIES LABELS accuracy
+                       PASS_REGULAR_EXPRESSION "hamilton: fast math refused")
 endif()

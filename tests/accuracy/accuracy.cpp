@@ -151,7 +151,16 @@ constexpr bool build_mingw = true;
 #else
 constexpr bool build_mingw = false;
 #endif
+#if defined(__FMA__) || defined(__aarch64__)
+constexpr bool build_fma = true;  // the compiler may contract a * b + c (g++ does across statements)
+#else
+constexpr bool build_fma = false;
+#endif
 constexpr build_bound_row build_bounds[] = {
+    // FMA contraction changes the rounding of every product q * step, and so the random walk of
+    // |q|: 4.0e4 ulps in float at -O3 -march=native (README "FMA"), against 2.64e4 without.
+    {build_fma, "FMA contraction", {"drift: never normalize", "1e6 steps", 49152, 262144, 196608},
+     "a different rounding walk, not a larger error per step"},
     // MinGW-w64's long double libm (its own x87 powl/atan2l/sincosl, not glibc's) is less accurate
     // just off the negative real axis: measured 8.96 ulps (quick mode) under wine.
     {build_mingw, "MinGW-w64 (long double libm of the MinGW runtime)",

@@ -1,12 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Compiled by CTest with -ffast-math (tests/accuracy/CMakeLists.txt): without HAMILTON_ALLOW_FAST_MATH
-// this must fail with hamilton's #error; with it, it must compile.
-#include <hamilton/batch.hpp>
-#include <hamilton/euler.hpp>
-#include <hamilton/frames.hpp>
+// Compiled by CTest under -ffast-math, -Ofast and -ffinite-math-only (tests/accuracy/CMakeLists.txt):
+// it must compile with no macro, and fail with hamilton's #error when HAMILTON_REFUSE_FAST_MATH is
+// defined.
 #include <hamilton/hamilton.hpp>
-#include <hamilton/interpolation.hpp>
-#include <hamilton/io.hpp>
 
 int main() {
     const hamilton::quatf q = hamilton::normalize(hamilton::quatf{1, 2, 3, 4});

@@ -2,6 +2,7 @@
 // Internal: the assertion hook and the floating-point helpers every header shares.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 
@@ -11,6 +12,23 @@
 #include <cassert>
 #define HAMILTON_ASSERT(condition) assert(condition)
 #endif
+
+// NaN and infinity are read from the bits, never from comparisons: under -ffinite-math-only
+// (-ffast-math, -Ofast; MSVC /fp:fast similarly) the optimizer may assume no NaN or infinity exists
+// and fold v != v, v == inf and std::isnan to false, which would delete every documented NaN and
+// infinity answer. __builtin_bit_cast (g++ 11, clang 9, MSVC 19.27) keeps these constexpr; a
+// compiler without it, or a long double format not listed here (double-double), compares.
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_bit_cast)
+#define HAMILTON_DETAIL_HAS_BIT_CAST 1
+#endif
+#elif defined(_MSC_VER) && _MSC_VER >= 1927
+#define HAMILTON_DETAIL_HAS_BIT_CAST 1
+#endif
+#ifndef HAMILTON_DETAIL_HAS_BIT_CAST
+#define HAMILTON_DETAIL_HAS_BIT_CAST 0
+#endif
+
 
 namespace hamilton::detail {
 
@@ -23,13 +41,75 @@ template <class T>
 constexpr T abs(T v) noexcept {
     return v < T(0) ? -v : v;
 }
+// The storage formats read from the bits: 1 binary32, 2 binary64, 3 x87 80-bit extended (64-bit
+// significand with an explicit integer bit, then sign and exponent, then padding), 4 binary128;
+// 0 for anything else.
+template <class T>
+inline constexpr int fp_format =
+    std::numeric_limits<T>::digits == 24 && sizeof(T) == 4    ? 1
+    : std::numeric_limits<T>::digits == 53 && sizeof(T) == 8  ? 2
+    : std::numeric_limits<T>::digits == 64 && sizeof(T) >= 10 ? 3
+    : std::numeric_limits<T>::digits == 113 && sizeof(T) == 16 ? 4
+                                                                : 0;
+template <class T>
+struct x87_image {
+    std::uint64_t significand;
+    std::uint16_t sign_exponent;
+    unsigned char padding[sizeof(T) - 10];
+};
+struct binary128_image {  // little-endian
+    std::uint64_t low, high;
+};
+
+// 0 for a finite value, 1 for ±infinity, 2 for NaN, from the exponent field (all ones) and the
+// fraction (x87: without the integer bit). Formats 1 to 4 with a bit cast only.
+template <class T>
+constexpr int nonfinite_kind(T v) noexcept {
+#if HAMILTON_DETAIL_HAS_BIT_CAST
+    if constexpr (fp_format<T> == 1) {
+        const std::uint32_t b = __builtin_bit_cast(std::uint32_t, v) & 0x7fffffffu;
+        return b < 0x7f800000u ? 0 : b == 0x7f800000u ? 1 : 2;
+    } else if constexpr (fp_format<T> == 2) {
+        const std::uint64_t b = __builtin_bit_cast(std::uint64_t, v) & 0x7fffffffffffffffu;
+        return b < 0x7ff0000000000000u ? 0 : b == 0x7ff0000000000000u ? 1 : 2;
+    } else if constexpr (fp_format<T> == 3) {
+        const x87_image<T> b = __builtin_bit_cast(x87_image<T>, v);
+        if ((b.sign_exponent & 0x7fffu) != 0x7fffu) return 0;
+        return (b.significand & 0x7fffffffffffffffu) == 0 ? 1 : 2;
+    } else if constexpr (fp_format<T> == 4) {
+        const binary128_image b = __builtin_bit_cast(binary128_image, v);
+        if (((b.high >> 48) & 0x7fffu) != 0x7fffu) return 0;
+        return (b.high & 0xffffffffffffu) == 0 && b.low == 0 ? 1 : 2;
+    } else
+#endif
+    {
+        if (v != v) return 2;
+        return v == std::numeric_limits<T>::infinity() || v == -std::numeric_limits<T>::infinity() ? 1 : 0;
+    }
+}
 template <class T>
 constexpr bool is_nan(T v) noexcept {
-    return v != v;
+    return nonfinite_kind(v) == 2;
 }
 template <class T>
 constexpr bool is_inf(T v) noexcept {
-    return v == std::numeric_limits<T>::infinity() || v == -std::numeric_limits<T>::infinity();
+    return nonfinite_kind(v) == 1;
+}
+template <class T>
+constexpr bool is_finite(T v) noexcept {
+    return nonfinite_kind(v) == 0;
+}
+
+// a == b and a != b without -Wfloat-equal in a user's build (the warning is about exact comparison
+// by accident; these are exact on purpose): a <= b && b <= a is false for NaN and true for -0 == +0,
+// exactly IEEE equality.
+template <class T>
+constexpr bool equal(T a, T b) noexcept {
+    return a <= b && b <= a;
+}
+template <class T>
+constexpr bool is_zero(T a) noexcept {
+    return equal(a, T(0));
 }
 template <class T>
 constexpr T quiet_nan() noexcept {
@@ -81,8 +161,11 @@ constexpr bool squares_in_range(T n) noexcept {
 
 }  // namespace hamilton::detail
 
-// Fast-math lets the compiler assume no NaN or infinity exists, which deletes the checks that give
-// degenerate input its documented answer. Refuse it unless the user says they accept that.
-#if defined(__FAST_MATH__) && !defined(HAMILTON_ALLOW_FAST_MATH)
-#error "hamilton: -ffast-math removes the NaN/infinity handling and small-angle branches this library documents; define HAMILTON_ALLOW_FAST_MATH to build anyway (see README, 'Fast math')."
+// Fast math (-ffast-math, -Ofast, -ffinite-math-only; MSVC /fp:fast) is supported: NaN and infinity
+// are read from the bits (is_nan, is_inf above), so the documented answers survive; README "Fast
+// math" states what does not (subnormals under flush-to-zero, signed zeros, bitwise equalities).
+// A project that wants the old refusal defines HAMILTON_REFUSE_FAST_MATH.
+#if defined(HAMILTON_REFUSE_FAST_MATH) && \
+    (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST))
+#error "hamilton: fast math refused (HAMILTON_REFUSE_FAST_MATH is defined): it removes IEEE NaN, infinity, signed-zero and subnormal semantics (see README, 'Fast math')."
 #endif
