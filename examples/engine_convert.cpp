@@ -4,6 +4,7 @@
 // every system. Exits non-zero if a converted rotation moves a converted point anywhere else, or a
 // panel's numbers do not rebuild the tool's quaternion.
 #include <hamilton/hamilton.hpp>
+#include <hamilton/io.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -15,7 +16,7 @@ namespace cs = hamilton::coordinate_systems;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = radians(1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
 double distance(const vec3d& a, const vec3d& b) { return length(a - b); }

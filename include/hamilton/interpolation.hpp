@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Interpolation and motion of rotations: slerp, nlerp, squad, integrating an angular velocity, and a
-// uniformly random rotation (angle_between and same_rotation are in rotation.hpp). Conventions as in
+// Interpolation and motion of rotations: slerp, nlerp, squad, and integrating an angular velocity
+// (angle_between and same_rotation are in rotation.hpp; random_rotation in random.hpp). Conventions as in
 // quat.hpp: radians, p -> q p q^-1, a * b applies b first, q and -q are the same rotation.
 //
 // Names: slerp() and nlerp() take the shortest arc (they negate b when dot(a, b) < 0), because that is
@@ -11,53 +11,26 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 
+#include "detail/traits.hpp"
 #include "functions.hpp"
 #include "quat.hpp"
 #include "rotation.hpp"
 #include "vec3.hpp"
+#include "detail/interpolation_impl.hpp"
 
 namespace hamilton {
-
-namespace detail {
-
-// The point at parameter s on the great arc of the 4-D unit sphere from unit p toward unit q, where
-// c = dot(p, q) and d = q - p (c >= 0) or q + p (c < 0).
-//
-// Why not sin((1 - s)Ω) / sin Ω p + sin(sΩ) / sin Ω q with Ω = acos(c): acos loses half the digits of
-// a small Ω and the division by sin Ω blows up near Ω = 0 and Ω = π. Instead take e, the part of q
-// orthogonal to p, and write the arc as cos(sΩ) p + sin(sΩ) e / |e|. Forming e from d is exact where
-// it matters: d = q ∓ p has no rounding when q ≈ ±p (Sterbenz), and e = d - (p·d) p then carries
-// relative error ε even when |e| = sin Ω is tiny. Ω = atan2(|e|, c) is accurate at every angle.
-// Returns p exactly when e = 0 with c >= 0 (p = q); the caller handles e = 0 with c < 0 (p = -q).
-// (2 atan(sin Ω / (1 + c)) is cheaper than atan2 but measured 3.15 ulps against slerp's bound of 3
-// over 10^6 float samples; atan2 stays.)
-template <class T>
-inline quat<T> arc_point(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
-    const quat<T> e = d - dot(p, d) * p;
-    const T sin_omega = length(e);
-    if (detail::is_zero(sin_omega)) return p;
-    const T h = s * std::atan2(sin_omega, c);
-    return std::cos(h) * p + std::sin(h) * (e / sin_omega);
-}
-
-// -q when dot(p, q) < 0, else q: the sign of q nearest p.
-template <class T>
-constexpr quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
-    return dot(p, q) < T(0) ? -q : q;
-}
-
-}  // namespace detail
 
 /// The point at t on the 4-D great arc from unit a to unit b, with the signs as given (no shortest-arc
 /// flip): when dot(a, b) < 0 this turns the long way, up to a full turn. Unit length, exact a at t = 0
 /// and b at t = 1, symmetric (slerp_no_flip(a, b, t) == slerp_no_flip(b, a, 1 - t) to rounding), and
 /// accurate to a few ulps also when a ≈ b and a ≈ -b. For a == -b exactly, the arc is undefined; the
 /// result is then a (cos πt + k sin πt): a full turn about a's local z axis. t outside [0, 1]
-/// extrapolates along the same arc. NaN in (a, b or t), NaN out.
-template <class T>
-inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
+/// extrapolates along the same arc. NaN in (a, b or t), NaN out. t of any arithmetic type.
+template <class T, class S, detail::if_arithmetic<S> = 0>
+inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
+    const T t = static_cast<T>(t_any);
     // NaN in, NaN out, read from the bits (a == b would otherwise ignore t, and under
     // -ffinite-math-only the comparisons below could not see a NaN in a or b).
     if (detail::is_nan(t) || detail::has_nan(unit_a) || detail::has_nan(unit_b)) return detail::nan_quat<T>();
@@ -83,25 +56,27 @@ inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, T t) 
 /// when dot(a, b) < 0, so the result may be -b at t = 1: the same rotation). Constant angular speed,
 /// unit length, exact a at t = 0, accurate to a few ulps at every angle including a ≈ b and a ≈ -b
 /// (no acos, no division by a small sine). t outside [0, 1] extrapolates. NaN in, NaN out.
-template <class T>
-inline quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
-    return slerp_no_flip(unit_a, detail::align(unit_a, unit_b), t);
+template <class T, class S, detail::if_arithmetic<S> = 0>
+inline quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
+    return slerp_no_flip(unit_a, detail::align(unit_a, unit_b), static_cast<T>(t));
 }
 
 /// normalize((1 - t) a + t b) with the signs as given (no flip). Not constant speed. a at t = 0 and b
 /// at t = 1 (renormalized, so to rounding); a zero blend (b = -a at t = 1/2) gives the identity, as
 /// normalize does.
-template <class T>
-quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
+template <class T, class S, detail::if_arithmetic<S> = 0>
+quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
+    const T t = static_cast<T>(t_any);
     return normalize((T(1) - t) * unit_a + t * unit_b);
 }
 
 /// Normalized linear interpolation along the shortest arc: nlerp_no_flip(a, ±b, t) with the sign of
 /// b nearest a. Cheaper than slerp, same path, but the angular speed is not constant (it is fastest
 /// at t = 1/2); unit length; a at t = 0 to rounding.
-template <class T>
-quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
-    return nlerp_no_flip(unit_a, detail::align(unit_a, unit_b), t);
+template <class T, class S, detail::if_arithmetic<S> = 0>
+quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
+    return nlerp_no_flip(unit_a, detail::align(unit_a, unit_b), static_cast<T>(t));
 }
 
 /// The squad control point (Shoemake) of key cur between keys prev and next:
@@ -111,12 +86,14 @@ quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, T t) noexcept {
 /// cur counts as the identity (as normalize(0) is), a zero prev or next adds no tangent.
 template <class T>
 quat<T> squad_tangent(const quat<T>& unit_prev, const quat<T>& unit_cur, const quat<T>& unit_next) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_prev) && detail::is_unit_quat(unit_cur) &&
+                    detail::is_unit_quat(unit_next));
     if (unit_cur == quat<T>{0, 0, 0, 0}) return squad_tangent(unit_prev, quat<T>{}, unit_next);
     const quat<T> inv = conjugate(unit_cur);
     // Only the vector parts: a unit quaternion's log is pure, and keeping ln|q| (rounding noise) would
     // scale the result off the unit sphere.
-    const vec3<T> to_next = vector(log(inv * detail::align(unit_cur, unit_next)));
-    const vec3<T> to_prev = vector(log(inv * detail::align(unit_cur, unit_prev)));
+    const vec3<T> to_next = vector_part(log(inv * detail::align(unit_cur, unit_next)));
+    const vec3<T> to_prev = vector_part(log(inv * detail::align(unit_cur, unit_prev)));
     return unit_cur * exp(quat<T>::pure((to_next + to_prev) * T(-0.25)));
 }
 
@@ -126,9 +103,12 @@ quat<T> squad_tangent(const quat<T>& unit_prev, const quat<T>& unit_cur, const q
 /// (q1 and s1 to q0's side, s0 to q0, s1 to q1), so any sign of the inputs takes the shortest path.
 /// Passes through q0 at t = 0 and q1 (up to sign) at t = 1 exactly; C1 across keys when the key
 /// times are evenly spaced; for keys evenly spaced on one arc it is slerp(q0, q1, t). Unit length.
-template <class T>
+template <class T, class S, detail::if_arithmetic<S> = 0>
 quat<T> squad(const quat<T>& unit_q0, const quat<T>& unit_q1, const quat<T>& unit_s0,
-              const quat<T>& unit_s1, T t) noexcept {
+              const quat<T>& unit_s1, S t_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q0) && detail::is_unit_quat(unit_q1) &&
+                    detail::is_unit_quat(unit_s0) && detail::is_unit_quat(unit_s1));
+    const T t = static_cast<T>(t_any);
     const bool flip = dot(unit_q0, unit_q1) < T(0);
     const quat<T> q1 = flip ? -unit_q1 : unit_q1;
     const quat<T> s1 = detail::align(q1, flip ? -unit_s1 : unit_s1);
@@ -136,62 +116,29 @@ quat<T> squad(const quat<T>& unit_q0, const quat<T>& unit_q1, const quat<T>& uni
     return slerp_no_flip(slerp_no_flip(unit_q0, q1, t), slerp_no_flip(s0, s1, t), T(2) * t * (T(1) - t));
 }
 
-namespace detail {
-// |ω| dt, reduced mod 4π (the period of exp(θ/2) in θ) where it overflows, also where |ω| itself
-// does (ω = max (1, 1, 0)): then |ω| = m |ω / m| with m = max_abs(ω). An infinite ω or dt gives an
-// infinite angle (or NaN), so the rotation is NaN: there is no angle to turn by.
-template <class T>
-T turn_angle(const vec3<T>& omega, T dt) noexcept {
-    const T len = length(omega);
-    if (!is_finite(dt)) return len * dt;
-    if (is_finite(len)) return product_mod(len, dt, T(4) * pi<T>);
-    const T m = max_abs(omega.x, omega.y, omega.z);
-    if (!is_finite(m)) return len * dt;
-    const T r = length(omega / m), rdt = r * dt;  // r in [1, √3]
-    return product_mod(m, is_finite(rdt) ? rdt : dt, T(4) * pi<T>);
-}
-}  // namespace detail
-
 /// The orientation after turning unit q for dt seconds at the constant angular velocity
 /// world_angular_velocity (rad/s, about world axes, right-hand rule): exp(ω dt / 2) q, renormalized.
 /// Exact for constant ω (no first-order error); ω = 0 or dt = 0 gives q (also for an infinite ω).
 /// Negative dt turns back. Finite for finite input: where |ω| dt overflows, the angle is reduced
 /// mod 4π first (its digits are meaningless there, the result is still a unit quaternion).
-template <class T>
+template <class T, class S, detail::if_arithmetic<S> = 0>
 quat<T> integrate_world_angular_velocity(const quat<T>& unit_q, const vec3<T>& world_angular_velocity,
-                                         T dt) noexcept {
+                                         S dt_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
+    const T dt = static_cast<T>(dt_any);
     if (detail::is_zero(dt) && !detail::has_nan(world_angular_velocity)) return normalize(unit_q);
     return normalize(from_axis_angle(world_angular_velocity, detail::turn_angle(world_angular_velocity, dt)) * unit_q);
 }
 
 /// As integrate_world_angular_velocity, for an angular velocity about the body's own (local) axes:
 /// q exp(ω dt / 2), renormalized. Equal to the world form with ω_world = rotate(q, ω_local).
-template <class T>
+template <class T, class S, detail::if_arithmetic<S> = 0>
 quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& local_angular_velocity,
-                                         T dt) noexcept {
+                                         S dt_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
+    const T dt = static_cast<T>(dt_any);
     if (detail::is_zero(dt) && !detail::has_nan(local_angular_velocity)) return normalize(unit_q);
     return normalize(unit_q * from_axis_angle(local_angular_velocity, detail::turn_angle(local_angular_velocity, dt)));
-}
-
-namespace detail {
-// A uniform number in [0, 1) from a uniform random bit generator.
-template <class T, class Generator>
-T canonical(Generator& g) noexcept {
-    const T u = std::generate_canonical<T, std::numeric_limits<T>::digits>(g);
-    // Some standard libraries can return 1 (LWG 2524); keep the interval half-open.
-    return u < T(1) ? u : T(1) - std::numeric_limits<T>::epsilon() / T(2);
-}
-}  // namespace detail
-
-/// A rotation drawn uniformly (Haar measure) from all rotations, using three numbers from the
-/// caller's uniform random bit generator (Shoemake's subgroup method). Unit length, any sign of w.
-/// Deterministic for a given generator state; no global state. Call as random_rotation<float>(gen).
-template <class T, class Generator>
-quat<T> random_rotation(Generator& gen) noexcept {
-    const T u1 = detail::canonical<T>(gen), u2 = detail::canonical<T>(gen), u3 = detail::canonical<T>(gen);
-    const T r1 = std::sqrt(T(1) - u1), r2 = std::sqrt(u1);
-    const T a1 = T(2) * detail::pi<T> * u2, a2 = T(2) * detail::pi<T> * u3;
-    return {r1 * std::sin(a1), r1 * std::cos(a1), r2 * std::sin(a2), r2 * std::cos(a2)};
 }
 
 }  // namespace hamilton

@@ -45,6 +45,10 @@
 #endif
 
 #include <hamilton/hamilton.hpp>
+#include <hamilton/constants.hpp>
+#include <hamilton/io.hpp>
+#include <hamilton/iostream.hpp>
+#include <hamilton/random.hpp>
 #include <hamilton/glm.hpp>
 
 // The macros are still there, and the headers' inline and template code was instantiated with them.
@@ -55,18 +59,18 @@ T windows_macros_use() {
     using namespace hamilton;
     const quat<T> a{T(0.1), T(0.2), T(0.3), T(0.9)};
     const vec3<T> u{T(1), T(2), T(3)}, v{T(0), T(1), T(0)};
-    T acc = length(a) + real(normalize(a)) + real(inverse(a)) + real(exp(a)) + real(log(a)) +
-            real(pow(a, T(3))) + real(sqrt(a)) + length(u) + normalize(u).x;
-    acc += real(from_to(u, v)) + real(look_rotation(u, v, look_axis::minus_z)) + to_axis_angle(a).angle +
-           from_mat3(to_mat3(a)).w + angle_between(a, a) + real(swing_twist(a, u).twist);
+    T acc = length(a) + real_part(normalize(a)) + real_part(inverse(a)) + real_part(exp(a)) + real_part(log(a)) +
+            real_part(pow(a, T(3))) + real_part(sqrt(a)) + length(u) + normalize(u).x;
+    acc += real_part(from_to(u, v)) + real_part(look_rotation(u, v, look_axis::minus_z)) + to_axis_angle(a).angle +
+           from_mat3(to_mat3(a)).w + angle_between(a, a) + real_part(swing_twist(a, u).twist);
     acc += to_euler(a, euler_order::zyx, euler_frame::intrinsic).angles.a1 + to_unity_euler_deg(a).x +
-           to_unreal_rotator(a).yaw + real(slerp(a, a, T(0.5))) + real(squad_tangent(a, a, a)) +
-           real(integrate_world_angular_velocity(a, u, T(1)));
+           to_unreal_rotator(a).yaw + real_part(slerp(a, a, T(0.5))) + real_part(squad_tangent(a, a, a)) +
+           real_part(integrate_world_angular_velocity(a, u, T(1)));
     vec3<T> pts[20] = {};
     rotate(a, pts, pts, 20);
-    acc += real(convert(a, coordinate_systems::unity, coordinate_systems::unreal)) + pts[0].x;
+    acc += real_part(convert(a, coordinate_systems::unity, coordinate_systems::unreal)) + pts[0].x;
     const parse_result<T> r = from_string<T>("1e30 + 2i");
-    acc += r.value ? real(*r.value) : T(0);
+    acc += r.value ? real_part(*r.value) : T(0);
     acc += T(to_string(a).size());
     return acc;
 }

@@ -1,17 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Internal: the assertion hook and the floating-point helpers every header shares.
+// Internal: the floating-point helpers every header shares.
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <type_traits>
 
-// Preconditions are checked by HAMILTON_ASSERT, which defaults to assert() and may be redefined
-// (before the first hamilton include) to a project's own handler or to nothing.
-#ifndef HAMILTON_ASSERT
-#include <cassert>
-#define HAMILTON_ASSERT(condition) assert(condition)
-#endif
+#include "../config.hpp"
+#include "../constants.hpp"
 
 // NaN and infinity are read from the bits, never from comparisons: under -ffinite-math-only
 // (-ffast-math, -Ofast; MSVC /fp:fast similarly) the optimizer may assume no NaN or infinity exists
@@ -115,9 +111,9 @@ template <class T>
 constexpr T quiet_nan() noexcept {
     return std::numeric_limits<T>::quiet_NaN();
 }
-/// π to the precision of T.
+// The public hamilton::pi<T> (constants.hpp), under the name the internals use.
 template <class T>
-inline constexpr T pi = static_cast<T>(3.141592653589793238462643383279502884L);
+inline constexpr T pi = hamilton::pi<T>;
 
 // 2^e, exact, for |e| within the type's exponent range.
 template <class T>
@@ -160,12 +156,3 @@ constexpr bool squares_in_range(T n) noexcept {
 }
 
 }  // namespace hamilton::detail
-
-// Fast math (-ffast-math, -Ofast, -ffinite-math-only; MSVC /fp:fast) is supported: NaN and infinity
-// are read from the bits (is_nan, is_inf above), so the documented answers survive; README "Fast
-// math" states what does not (subnormals under flush-to-zero, signed zeros, bitwise equalities).
-// A project that wants the old refusal defines HAMILTON_REFUSE_FAST_MATH.
-#if defined(HAMILTON_REFUSE_FAST_MATH) && \
-    (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST))
-#error "hamilton: fast math refused (HAMILTON_REFUSE_FAST_MATH is defined): it removes IEEE NaN, infinity, signed-zero and subnormal semantics (see README, 'Fast math')."
-#endif

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Every configuration knob of hamilton, in one place. Define a knob before the first hamilton
+// include (or on the command line); README "Configuration" lists them with their defaults.
+//
+//   HAMILTON_ASSERT(condition)  precondition check; default assert(condition). Redefine it to a
+//                               project's own handler, or to nothing to compile the checks out.
+//   HAMILTON_REFUSE_FAST_MATH   turn a fast-math build (-ffast-math, -Ofast, -ffinite-math-only,
+//                               MSVC /fp:fast) into an #error; fast math is supported by default.
+//   HAMILTON_NO_GNU_VECTORS     batch.hpp: use the plain loops also where g++ with AVX-512 would
+//                               take the GNU-vector path and its streaming stores.
+//
+// Every other HAMILTON_DETAIL_* macro is internal and may change without notice.
+#pragma once
+
+// Preconditions are checked by HAMILTON_ASSERT, which defaults to assert() and may be redefined
+// (before the first hamilton include) to a project's own handler or to nothing.
+#ifndef HAMILTON_ASSERT
+#include <cassert>
+#define HAMILTON_ASSERT(condition) assert(condition)
+#endif
+
+// Fast math (-ffast-math, -Ofast, -ffinite-math-only; MSVC /fp:fast) is supported: NaN and infinity
+// are read from the bits (detail/fp.hpp), so the documented answers survive; README "Fast math"
+// states what does not (subnormals under flush-to-zero, signed zeros, bitwise equalities). A
+// project that wants the old refusal defines HAMILTON_REFUSE_FAST_MATH.
+#if defined(HAMILTON_REFUSE_FAST_MATH) && \
+    (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST))
+#error "hamilton: fast math refused (HAMILTON_REFUSE_FAST_MATH is defined): it removes IEEE NaN, infinity, signed-zero and subnormal semantics (see README, 'Fast math')."
+#endif
