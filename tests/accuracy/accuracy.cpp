@@ -870,8 +870,13 @@ std::string report(const options& opt) {
         s += line;
         const double bs[3] = {b ? b->f : -1, b ? b->d : -1, b ? b->l : -1};
         for (int t = 0; t < 3; ++t) {
-            s += " " + (r.max[t] < 0 ? std::string("-") : fmt(r.max[t])) + " (≤ " +
-                 (b ? fmt(bs[t]) : std::string("?")) + ") |";
+            // Appended piece by piece: g++ 12 at -O3 reports a false -Wrestrict for
+            // "literal" + std::string&& (GCC bug 105329).
+            s += ' ';
+            s += r.max[t] < 0 ? std::string("-") : fmt(r.max[t]);
+            s += " (≤ ";
+            s += b ? fmt(bs[t]) : std::string("?");
+            s += ") |";
         }
         s += "\n";
     }
