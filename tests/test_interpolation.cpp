@@ -240,9 +240,7 @@ TEMPLATE_TEST_CASE("GLM's lerp is not a rotation and its spin-count slerp forget
     // branch: for inputs within sqrt(2ε) its lerp branch ignores k.
     rng g(8);
     const quat<T> x = random_unit<T>(g);
-    // FMA builds: contraction rounds this seeded pair's dot to exactly 1 - ε, outside GLM's lerp
-    // branch that the check is about; there y is turned half as far, still a pair within sqrt(2ε).
-    const quat<T> y = turned(g, x, L(10) * std::sqrt((L)eps<T>) / (HAMILTON_TEST_FMA ? 200 : 100));
+    const quat<T> y = turned(g, x, L(10) * std::sqrt((L)eps<T>) / 100);
     REQUIRE(dot(x, y) > T(1) - eps<T>);
     const quat<T> spun = from_glm(glm::slerp(to_glm(x), to_glm(y), T(0.5), 1));
     CHECK(spun == from_glm(glm::slerp(to_glm(x), to_glm(y), T(0.5))));  // GLM: no spin at all
