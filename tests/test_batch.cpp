@@ -38,7 +38,7 @@ const std::size_t sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 31, 33, 1000};
 template <class T>
 bool same_bits(T a, T b) {
     if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
+        return (a == b && std::signbit(a) == std::signbit(b)) || (hamilton::test::is_nan(a) && hamilton::test::is_nan(b));
     else
         return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
@@ -234,12 +234,21 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
         vec3<T>* out = out_buf.data() + 1;
         rotate(q, in, out, n);
         bool bitwise = true;
-        double worst_ref = 0;
+        double worst_ref = 0, worst_single = 0;
         for (std::size_t i = 0; i < n; ++i) {
             bitwise = bitwise && same(out[i], rotate(q[i], in[i]), length(ref(in[i])));
             worst_ref = std::max(worst_ref, ulps_of(out[i], ref_rotate(q[i], in[i]), length(ref(in[i]))));
+            worst_single = std::max(worst_single, ulps_of(out[i], ref(rotate(q[i], in[i])), length(ref(in[i]))));
         }
-        CHECK(bitwise);
+        if (HAMILTON_TEST_FMA) {
+            // FMA builds: rotate() uses plain products (so a loop of it vectorizes) and the compiler
+            // contracts them differently in the kernel's vector loop and in the inlined single call
+            // (more than contraction_ulps at n = 1000): both are within ulps::arithmetic of the exact
+            // rotation (worst_ref below), so within twice that of each other (README "FMA").
+            CHECK(worst_single <= 2 * ulps::arithmetic);
+        } else {
+            CHECK(bitwise);
+        }
         CHECK(worst_ref <= ulps::arithmetic);
 
         std::vector<vec3<T>> p(in, in + n);
@@ -259,9 +268,9 @@ TEMPLATE_TEST_CASE("batch rotate: NaN in a point stays in that point (non-unit q
     // NaN in a point stays in that point only.
     in[5].y = std::numeric_limits<T>::quiet_NaN();
     rotate(u, in.data(), out.data(), in.size());
-    CHECK(std::isnan(out[5].x));
-    CHECK_FALSE(std::isnan(out[4].x));
-    CHECK_FALSE(std::isnan(out[6].z));
+    CHECK(hamilton::test::is_nan(out[5].x));
+    CHECK_FALSE(hamilton::test::is_nan(out[4].x));
+    CHECK_FALSE(hamilton::test::is_nan(out[6].z));
 }
 
 TEMPLATE_TEST_CASE("batch rotate over more than 8 MiB of output (streaming stores where the target has them)",

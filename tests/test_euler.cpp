@@ -273,12 +273,12 @@ TEMPLATE_TEST_CASE("to_euler: degenerate and scaled input", "[euler]", HAMILTON_
     const T nan = std::numeric_limits<T>::quiet_NaN(), inf = std::numeric_limits<T>::infinity();
     for (const quat<T>& bad : {quat<T>{0, 0, 0, 0}, quat<T>{nan, 0, 0, 1}, quat<T>{0, inf, 0, 1}}) {
         const euler_result<T> r = to_euler(bad, euler_order::zyx, euler_frame::intrinsic);
-        CHECK(std::isnan(r.angles.a0));
-        CHECK(std::isnan(r.angles.a1));
-        CHECK(std::isnan(r.angles.a2));
+        CHECK(hamilton::test::is_nan(r.angles.a0));
+        CHECK(hamilton::test::is_nan(r.angles.a1));
+        CHECK(hamilton::test::is_nan(r.angles.a2));
         CHECK_FALSE(r.gimbal_lock);
     }
-    CHECK(std::isnan(from_euler(euler_angles<T>{nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic).w));
+    CHECK(hamilton::test::is_nan(from_euler(euler_angles<T>{nan, 0, 0}, euler_order::xyz, euler_frame::intrinsic).w));
     // The magnitude cancels: a tiny or huge multiple of q has q's angles.
     rng g(305);
     for (int n = 0; n < 100; ++n) {
@@ -471,6 +471,14 @@ double ours_rebuild_error(const quat<T>& q) {
 }
 }  // namespace
 
+// GLM's wrong answers at exact lock are rounding noise in GLM's own code, so their value depends
+// on the compiler: named by HAMILTON_TEST_CLANG (and HAMILTON_TEST_FMA) below.
+#if defined(__clang__)
+#define HAMILTON_TEST_CLANG 1
+#else
+#define HAMILTON_TEST_CLANG 0
+#endif
+
 TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "[euler][glm][lock]") {
     const float hf = 1.57079637f;           // float(pi/2)
     const double hd = 1.5707963267948966;   // double(pi/2)
@@ -483,7 +491,12 @@ TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "
     SECTION("float, exact lock (pitch -0.4, yaw 90 deg, roll 0): GLM's roll is 180 degrees off") {
         const quatf q = qf(-0.4f, hf, 0.0f);
         const auto e = glm::eulerAngles(to_glm(q));
-        CHECK(std::fabs(e.z) == Approx(3.14159265).margin(1e-6));  // roll = +-pi: a half-turn flip
+        // roll = +-pi: a half-turn flip. GLM's atan2 arguments are rounding noise at the lock, so the
+        // wrong angle depends on how GLM's code is rounded: pi with g++ at baseline x86-64; with FMA
+        // contraction (2.73 at -O3 -march=native) and with clang (1.46) another wrong angle. The
+        // rebuild check below shows it is a different rotation in every build.
+        if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1f);
+        else CHECK(std::fabs(e.z) == Approx(3.14159265).margin(1e-6));
         CHECK(glm_rebuild_error(q) > 1e6);  // GLM's triple is a different rotation
         CHECK(ours_rebuild_error(q) <= rebuild_ulps);
         const auto r = to_euler(q, euler_order::xyz, euler_frame::extrinsic);
@@ -499,7 +512,9 @@ TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "
     SECTION("double, exact lock at -90 deg (1, -90 deg, -2): GLM's roll is pi") {
         const quatd q = qd(1, -hd, -2);
         const auto e = glm::eulerAngles(to_glm(q));
-        CHECK(std::fabs(e.z) == Approx(3.14159265358979).margin(1e-9));
+        // The same rounding-noise roll: with FMA contraction and with clang another wrong angle (1.83).
+        if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1);
+        else CHECK(std::fabs(e.z) == Approx(3.14159265358979).margin(1e-9));
         CHECK(glm_rebuild_error(q) > 1e12);
         CHECK(ours_rebuild_error(q) <= rebuild_ulps);
     }

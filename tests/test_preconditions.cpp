@@ -104,7 +104,7 @@ TEMPLATE_TEST_CASE("with assertions off, batch rotate of a non-unit q rotates by
         CHECK(error_ulps(out[i], rotate_sandwich(ref(u), ref(in[i]))) <= ulps::arithmetic);
     CHECK(assert_failures_in([&] { rotate(quat<T>{0, 0, 0, 0}, in.data(), out.data(), in.size()); }) == 1);
     bool all_nan = true;
-    for (const auto& p : out) all_nan = all_nan && std::isnan(p.x) && std::isnan(p.y) && std::isnan(p.z);
+    for (const auto& p : out) all_nan = all_nan && hamilton::test::is_nan(p.x) && hamilton::test::is_nan(p.y) && hamilton::test::is_nan(p.z);
     CHECK(all_nan);
 }
 

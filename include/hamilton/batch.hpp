@@ -30,6 +30,8 @@ void rotate(const quat<T>& unit_q, const vec3<T>* in, vec3<T>* out, std::size_t 
 /// The structure-of-arrays form of rotate(q, in, out, n): (out_x[i], out_y[i], out_z[i]) =
 /// to_mat3(q) * (in_x[i], in_y[i], in_z[i]). Each output array may be the same array as its input
 /// (in place); otherwise an output must not overlap an input. The three arrays of one side are distinct.
+/// An output array may also be exactly another input array (the inputs permuted); any other overlap,
+/// such as out_x = in_x + 1, fires HAMILTON_ASSERT.
 template <class T>
 void rotate(const quat<T>& unit_q, const T* in_x, const T* in_y, const T* in_z, T* out_x, T* out_y, T* out_z,
             std::size_t n) noexcept {

@@ -4,7 +4,8 @@
 //
 //   HAMILTON_ASSERT(condition)  precondition check; default assert(condition). Redefine it to a
 //                               project's own handler, or to nothing to compile the checks out.
-//   HAMILTON_ALLOW_FAST_MATH    build under -ffast-math anyway (refused by default, see below).
+//   HAMILTON_REFUSE_FAST_MATH   turn a fast-math build (-ffast-math, -Ofast, -ffinite-math-only,
+//                               MSVC /fp:fast) into an #error; fast math is supported by default.
 //   HAMILTON_NO_GNU_VECTORS     batch.hpp: use the plain loops also where g++ with AVX-512 would
 //                               take the GNU-vector path and its streaming stores.
 //
@@ -18,8 +19,11 @@
 #define HAMILTON_ASSERT(condition) assert(condition)
 #endif
 
-// Fast-math lets the compiler assume no NaN or infinity exists, which deletes the checks that give
-// degenerate input its documented answer. Refuse it unless the user says they accept that.
-#if defined(__FAST_MATH__) && !defined(HAMILTON_ALLOW_FAST_MATH)
-#error "hamilton: -ffast-math removes the NaN/infinity handling and small-angle branches this library documents; define HAMILTON_ALLOW_FAST_MATH to build anyway (see README, 'Fast math')."
+// Fast math (-ffast-math, -Ofast, -ffinite-math-only; MSVC /fp:fast) is supported: NaN and infinity
+// are read from the bits (detail/fp.hpp), so the documented answers survive; README "Fast math"
+// states what does not (subnormals under flush-to-zero, signed zeros, bitwise equalities). A
+// project that wants the old refusal defines HAMILTON_REFUSE_FAST_MATH.
+#if defined(HAMILTON_REFUSE_FAST_MATH) && \
+    (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST))
+#error "hamilton: fast math refused (HAMILTON_REFUSE_FAST_MATH is defined): it removes IEEE NaN, infinity, signed-zero and subnormal semantics (see README, 'Fast math')."
 #endif

@@ -32,48 +32,42 @@ template <class T>
 quat<T> log(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     const T m = detail::max_abs(q);
-    if (m > std::numeric_limits<T>::max() / 4 && !detail::is_inf(m)) {
+    if (m > (std::numeric_limits<T>::max)() / 4 && detail::is_finite(m)) {
         // |q| or |v| could overflow (finite q near the top of the range): log q = log(q / 2) + ln 2.
-        quat<T> r = log(q * T(0.5));
-        r.w += std::log(T(2));
+        // One halving brings every component below max / 4, so log_core takes no such branch.
+        quat<T> r = detail::log_core(q * T(0.5));
+        r.w += detail::ln2<T>;
         return r;
     }
-    const vec3<T> v = vector_part(q);
-    const T theta = length(v);
-    const T re = detail::log_length(q);
-    if (theta == T(0)) return {q.w < T(0) ? detail::pi<T> : T(0), T(0), T(0), re};
-    // (v / θ) atan2(θ, w): no 0/0, and accurate for tiny θ, where atan2 ≈ θ / w.
-    return {normalize(v) * std::atan2(theta, q.w), re};
+    return detail::log_core(q);
 }
 
 /// q^t = exp(t log q) for real t, on the principal branch of log: |q|^t (cos tφ + v̂ sin tφ) with
 /// φ = atan2(|v|, w) in [0, π] (v̂ = i for a negative real q, as in log). pow(q, 0) = 1 for every q
 /// (as std::pow), pow(q, 1) = q, pow(0, t > 0) = 0, pow(0, t < 0) = +inf; other NaN in gives NaN out.
-/// pow(q, 0.5) agrees with sqrt(q) to rounding. Infinite components follow IEEE arithmetic on the
-/// polar form (components may be ±inf where the exact limit has 0); sqrt treats them exactly.
+/// t = ±inf: the real std::pow(|q|, t) (0, 1 or +inf), since tφ has no limit; std::pow(-1, ±inf) = 1
+/// is the same rule. Where tφ overflows (a huge t) the angle is reduced mod 2π first: the result has
+/// length |q|^t, and its direction no correct digits. pow(q, 0.5) agrees with sqrt(q) to rounding.
+/// Infinite components follow IEEE arithmetic on the polar form (components may be ±inf where the
+/// exact limit has 0); sqrt treats them exactly.
 template <class T, class S, detail::if_arithmetic<S> = 0>
 quat<T> pow(const quat<T>& q, S exponent) noexcept {
     const T t = static_cast<T>(exponent);
-    if (t == T(0)) return quat<T>{};
-    if (detail::has_nan(q) || detail::is_nan(t)) return detail::nan_quat<T>();
-    if (t == T(1)) return q;
+    // NaN first: under -ffinite-math-only a comparison with NaN may come out true.
+    if (detail::is_nan(t)) return detail::nan_quat<T>();
+    if (detail::is_zero(t)) return quat<T>{};
+    if (detail::has_nan(q)) return detail::nan_quat<T>();
+    if (detail::equal(t, T(1))) return q;
+    if (detail::is_inf(t)) return quat<T>::real(std::pow(length(q), t));
     const T m = detail::max_abs(q);
-    if (m > std::numeric_limits<T>::max() / 4 && !detail::is_inf(m)) {
-        // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t.
-        const quat<T> h = pow(q * T(0.5), t);
+    if (m > (std::numeric_limits<T>::max)() / 4 && detail::is_finite(m)) {
+        // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t. One
+        // halving brings every component below max / 4, so pow_core takes no such branch.
+        const quat<T> h = detail::pow_core(q * T(0.5), t);
         const T f = std::pow(T(2), t);
         return {detail::scale_keep_zero(vector_part(h), f), h.w * f};
     }
-    if (detail::max_abs(q) == T(0)) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
-    const vec3<T> v = vector_part(q);
-    const T theta = length(v);
-    // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
-    // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
-    const T mag = detail::length_pow(q, t);
-    const T phi = std::atan2(theta, q.w);
-    const T tphi = t * phi;
-    const vec3<T> axis = theta > T(0) ? normalize(v) : vec3<T>{q.w < T(0) ? T(1) : T(0), T(0), T(0)};
-    return {detail::scale_keep_zero(axis * std::sin(tphi), mag), mag * std::cos(tphi)};
+    return detail::pow_core(q, t);
 }
 
 /// The square root by the document's branch rule (section 11, step 2): the root with positive real
@@ -84,11 +78,11 @@ template <class T>
 quat<T> sqrt(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     const T m = detail::max_abs(q);
-    if (m == T(0)) return {T(0), T(0), T(0), T(0)};
+    if (detail::is_zero(m)) return {T(0), T(0), T(0), T(0)};
     if (detail::is_inf(m)) {
         const quat<T> s = sqrt(normalize(q));
         const T inf = std::numeric_limits<T>::infinity();
-        return {detail::scale_keep_zero(vector_part(s), inf), s.w == T(0) ? T(0) : inf};
+        return {detail::scale_keep_zero(vector_part(s), inf), detail::is_zero(s.w) ? T(0) : inf};
     }
     if (m > detail::square_range<T>::limit || m < T(1) / detail::square_range<T>::limit) {
         // sqrt(4^-k q) 2^k: an exact rescaling that keeps tiny (denormal) and huge q accurate.
@@ -108,7 +102,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
     // its real part is |v| / (2t) because (r + w)(r - w) = |v|².
     const T t = std::sqrt((r - q.w) / T(2));
     const T nv = length(v);
-    if (nv == T(0)) return {t, T(0), T(0), T(0)};  // q = -r: every root is pure; choose +√r i
+    if (detail::is_zero(nv)) return {t, T(0), T(0), T(0)};  // q = -r: every root is pure; choose +√r i
     return {(v / nv) * t, nv / (T(2) * t)};
 }
 

@@ -33,7 +33,9 @@ template <class T, class S, detail::if_arithmetic<S> = 0>
 inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
     const T t = static_cast<T>(t_any);
-    if (detail::is_nan(t)) return detail::nan_quat<T>();  // a == b would otherwise ignore t
+    // NaN in, NaN out, read from the bits (a == b would otherwise ignore t, and under
+    // -ffinite-math-only the comparisons below could not see a NaN in a or b).
+    if (detail::is_nan(t) || detail::has_nan(unit_a) || detail::has_nan(unit_b)) return detail::nan_quat<T>();
     const T c = dot(unit_a, unit_b);
     // Evaluate from the nearer end so both endpoints are exact and the formula is symmetric.
     const bool from_b = t > T(0.5);
@@ -82,11 +84,13 @@ quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
 /// The squad control point (Shoemake) of key cur between keys prev and next:
 /// cur exp(-(log(cur^-1 next) + log(cur^-1 prev)) / 4), with prev and next first given the sign nearest
 /// cur. Evenly spaced keys on one great arc give cur itself (GLM's intermediate() gives 0 there).
-/// For the first or last key pass the key itself as prev or next. Unit inputs, unit result.
+/// For the first or last key pass the key itself as prev or next. Unit inputs, unit result; a zero
+/// cur counts as the identity (as normalize(0) is), a zero prev or next adds no tangent.
 template <class T>
 quat<T> squad_tangent(const quat<T>& unit_prev, const quat<T>& unit_cur, const quat<T>& unit_next) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_prev) && detail::is_unit_quat(unit_cur) &&
                     detail::is_unit_quat(unit_next));
+    if (unit_cur == quat<T>{0, 0, 0, 0}) return squad_tangent(unit_prev, quat<T>{}, unit_next);
     const quat<T> inv = conjugate(unit_cur);
     // Only the vector parts: a unit quaternion's log is pure, and keeping ln|q| (rounding noise) would
     // scale the result off the unit sphere.
@@ -116,13 +120,16 @@ quat<T> squad(const quat<T>& unit_q0, const quat<T>& unit_q1, const quat<T>& uni
 
 /// The orientation after turning unit q for dt seconds at the constant angular velocity
 /// world_angular_velocity (rad/s, about world axes, right-hand rule): exp(ω dt / 2) q, renormalized.
-/// Exact for constant ω (no first-order error); ω = 0 gives q. Negative dt turns back.
+/// Exact for constant ω (no first-order error); ω = 0 or dt = 0 gives q (also for an infinite ω).
+/// Negative dt turns back. Finite for finite input: where |ω| dt overflows, the angle is reduced
+/// mod 4π first (its digits are meaningless there, the result is still a unit quaternion).
 template <class T, class S, detail::if_arithmetic<S> = 0>
 quat<T> integrate_world_angular_velocity(const quat<T>& unit_q, const vec3<T>& world_angular_velocity,
                                          S dt_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
     const T dt = static_cast<T>(dt_any);
-    return normalize(from_axis_angle(world_angular_velocity, length(world_angular_velocity) * dt) * unit_q);
+    if (detail::is_zero(dt) && !detail::has_nan(world_angular_velocity)) return normalize(unit_q);
+    return normalize(from_axis_angle(world_angular_velocity, detail::turn_angle(world_angular_velocity, dt)) * unit_q);
 }
 
 /// As integrate_world_angular_velocity, for an angular velocity about the body's own (local) axes:
@@ -132,7 +139,8 @@ quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& l
                                          S dt_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
     const T dt = static_cast<T>(dt_any);
-    return normalize(unit_q * from_axis_angle(local_angular_velocity, length(local_angular_velocity) * dt));
+    if (detail::is_zero(dt) && !detail::has_nan(local_angular_velocity)) return normalize(unit_q);
+    return normalize(unit_q * from_axis_angle(local_angular_velocity, detail::turn_angle(local_angular_velocity, dt)));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -63,17 +63,17 @@ std::to_chars_result to_chars(char* first, char* last, const quat<T>& q) noexcep
     for (int n = 0; n < 4 && out.ok; ++n) {
         const T c = coord[n];
         const bool neg = std::signbit(c);
-        if (c == T(0) && !neg) continue;  // +0 is left out
+        if (detail::is_zero(c) && !neg) continue;  // +0 is left out
         if (any) out.put(neg ? " - " : " + ");
         else if (neg) out.put('-');
         any = true;
         const T mag = std::fabs(c);
-        if (n > 0 && mag == T(1)) {
+        if (n > 0 && detail::equal(mag, T(1))) {
             out.put(unit[n]);
             continue;
         }
-        if (std::isnan(mag) || std::isinf(mag)) {
-            out.put(std::isnan(mag) ? "nan" : "inf");
+        if (detail::is_nan(mag) || detail::is_inf(mag)) {
+            out.put(detail::is_nan(mag) ? "nan" : "inf");
             if (n > 0) out.put(' ');
         } else {
             const std::to_chars_result r = detail::write_real(out.p, out.last, mag);

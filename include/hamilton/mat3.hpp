@@ -69,7 +69,7 @@ struct mat3 {
     /// @{
     friend constexpr bool operator==(const mat3& a, const mat3& b) noexcept {
         for (std::size_t i = 0; i < 9; ++i)
-            if (a.data[i] != b.data[i]) return false;
+            if (!detail::equal(a.data[i], b.data[i])) return false;
         return true;
     }
     friend constexpr bool operator!=(const mat3& a, const mat3& b) noexcept { return !(a == b); }

@@ -56,7 +56,7 @@ struct vec3 {
     /// @}
     /// Exact comparison of every component (NaN != NaN).
     friend constexpr bool operator==(const vec3& a, const vec3& b) noexcept {
-        return a.x == b.x && a.y == b.y && a.z == b.z;
+        return detail::equal(a.x, b.x) && detail::equal(a.y, b.y) && detail::equal(a.z, b.z);
     }
     /// !(a == b).
     friend constexpr bool operator!=(const vec3& a, const vec3& b) noexcept { return !(a == b); }
@@ -106,7 +106,7 @@ inline T length(const vec3<T>& v) noexcept {
     const T n = length_squared(v);
     if (detail::squares_in_range(n)) return std::sqrt(n);  // the common case: no rescaling needed
     const T m = detail::max_abs(v.x, v.y, v.z);
-    if (detail::is_inf(m)) return (v.x != v.x || v.y != v.y || v.z != v.z) ? m - m : m;
+    if (detail::is_inf(m)) return (detail::is_nan(v.x) || detail::is_nan(v.y) || detail::is_nan(v.z)) ? m - m : m;
     const T s = detail::square_scale(m);
     return std::sqrt(length_squared(v * s)) / s;
 }

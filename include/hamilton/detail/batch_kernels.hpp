@@ -164,9 +164,22 @@ void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy
     bool disjoint = true;
     for (const T* o : outs)
         for (const T* a : ins) disjoint = disjoint && !ranges_overlap(o, n, a, n);
-    if (disjoint && !ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
-        !ranges_overlap(oy, n, oz, n))
-        return map_soa(f, ix, iy, iz, ox, oy, oz, n);
+    const bool outs_disjoint = !ranges_overlap(ox, n, oy, n) && !ranges_overlap(ox, n, oz, n) &&
+                               !ranges_overlap(oy, n, oz, n);
+    if (disjoint && outs_disjoint) return map_soa(f, ix, iy, iz, ox, oy, oz, n);
+    // Otherwise each output array must be one of the input arrays exactly (output i then aliases
+    // only input i, which map_soa_general reads before it writes) or overlap none of them. A shifted
+    // overlap (out_x = in_x + 1) would read values already overwritten.
+    bool aliasing_ok = outs_disjoint;
+    for (const T* o : outs) {
+        bool exact = false, overlaps = false;
+        for (const T* a : ins) {
+            exact = exact || o == a;
+            overlaps = overlaps || ranges_overlap(o, n, a, n);
+        }
+        aliasing_ok = aliasing_ok && (exact || !overlaps);
+    }
+    HAMILTON_ASSERT(aliasing_ok);
     map_soa_general(f, ix, iy, iz, ox, oy, oz, n);
 }
 

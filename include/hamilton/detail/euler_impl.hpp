@@ -161,6 +161,7 @@ T deg_to_rad(T degrees) noexcept {  // fmod first (exact), so large angles keep 
 // limit_deg]: the rounded product pi<T> * (180 / pi<T>) may exceed 180 by an ulp.
 template <class T>
 T rad_to_deg(T radians, T limit_deg) noexcept {
+    if (is_nan(radians)) return radians;  // before the comparisons: -ffinite-math-only
     const T d = radians * (T(180) / detail::pi<T>);
     return d > limit_deg ? limit_deg : d < -limit_deg ? -limit_deg : d;
 }

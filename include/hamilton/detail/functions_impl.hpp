@@ -34,7 +34,7 @@ T sinc(T theta) noexcept {
 // not inf + NaN i).
 template <class T>
 vec3<T> scale_keep_zero(const vec3<T>& v, T s) noexcept {
-    auto f = [s](T c) { return c == T(0) ? c : c * s; };
+    auto f = [s](T c) { return is_zero(c) ? c : c * s; };
     return {f(v.x), f(v.y), f(v.z)};
 }
 
@@ -58,7 +58,7 @@ split_length<T> split(const quat<T>& q) noexcept {
 template <class T>
 bool length_in_range(const quat<T>& q) noexcept {
     const T m = max_abs(q);
-    return !(m > square_range<T>::limit || m < T(1) / square_range<T>::limit) || m == T(0) || is_inf(m);
+    return !(m > square_range<T>::limit || m < T(1) / square_range<T>::limit) || is_zero(m) || is_inf(m);
 }
 
 // ln |q|. Near |q| = 1, ln |q| = ½ log1p(|q|² - 1) with |q|² - 1 = (w - 1)(w + 1) + |v|²: the
@@ -88,6 +88,44 @@ T length_pow(const quat<T>& q, T t) noexcept {
     return std::pow(s.u, t) * std::exp2(et) * (T(1) + err * ln2<T>);
 }
 
+// The principal logarithm for q without NaN and with max_abs(q) <= max / 4 or infinite (log()
+// handles the rest). Never recursive, so no input can make log() recurse.
+template <class T>
+quat<T> log_core(const quat<T>& q) noexcept {
+    const vec3<T> v = vector_part(q);
+    const T theta = length(v);
+    const T re = log_length(q);
+    if (is_zero(theta)) return {q.w < T(0) ? pi<T> : T(0), T(0), T(0), re};
+    // (v / θ) atan2(θ, w): no 0/0, and accurate for tiny θ, where atan2 ≈ θ / w.
+    return {normalize(v) * std::atan2(theta, q.w), re};
+}
+
+// The angle a b for finite a and b; where a b overflows, a finite angle congruent to it mod period
+// (> 0): then the smaller factor y is above 1 in magnitude and a b = (x mod (period / |y|)) |y| up to
+// the rounding of period / |y|. No digit of such an angle is meaningful; the point is that it is finite.
+template <class T>
+T product_mod(T a, T b, T period) noexcept {
+    const T p = a * b;
+    if (is_finite(p)) return p;
+    const T x = abs(a) < abs(b) ? b : a, y = abs(a) < abs(b) ? a : b;
+    return std::fmod(x, period / abs(y)) * abs(y) * (y < T(0) ? T(-1) : T(1));
+}
+
+// q^t for q without NaN, max_abs(q) <= max / 4 or infinite, and finite t other than 0 and 1 (pow()
+// handles the rest). Never recursive.
+template <class T>
+quat<T> pow_core(const quat<T>& q, T t) noexcept {
+    if (is_zero(max_abs(q))) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
+    const vec3<T> v = vector_part(q);
+    const T theta = length(v);
+    // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
+    // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
+    const T mag = length_pow(q, t);
+    const T phi = std::atan2(theta, q.w);
+    const T tphi = product_mod(t, phi, T(2) * pi<T>);
+    const vec3<T> axis = theta > T(0) ? normalize(v) : vec3<T>{q.w < T(0) ? T(1) : T(0), T(0), T(0)};
+    return {scale_keep_zero(axis * std::sin(tphi), mag), mag * std::cos(tphi)};
+}
 }  // namespace detail
 
 }  // namespace hamilton

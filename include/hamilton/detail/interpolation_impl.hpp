@@ -7,11 +7,15 @@
 #include <cmath>
 
 #include "fp.hpp"
+#include "functions_impl.hpp"  // product_mod
+#include "vec3_impl.hpp"       // max_abs
 
 namespace hamilton {
 
 template <class T>
 struct quat;
+template <class T>
+struct vec3;
 
 namespace detail {
 
@@ -30,7 +34,7 @@ template <class T>
 inline quat<T> arc_point(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
     const quat<T> e = d - dot(p, d) * p;
     const T sin_omega = length(e);
-    if (sin_omega == T(0)) return p;
+    if (is_zero(sin_omega)) return p;
     const T h = s * std::atan2(sin_omega, c);
     return std::cos(h) * p + std::sin(h) * (e / sin_omega);
 }
@@ -41,6 +45,20 @@ constexpr quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
     return dot(p, q) < T(0) ? -q : q;
 }
 
+
+// |ω| dt, reduced mod 4π (the period of exp(θ/2) in θ) where it overflows, also where |ω| itself
+// does (ω = max (1, 1, 0)): then |ω| = m |ω / m| with m = max_abs(ω). An infinite ω or dt gives an
+// infinite angle (or NaN), so the rotation is NaN: there is no angle to turn by.
+template <class T>
+T turn_angle(const vec3<T>& omega, T dt) noexcept {
+    const T len = length(omega);
+    if (!is_finite(dt)) return len * dt;
+    if (is_finite(len)) return product_mod(len, dt, T(4) * pi<T>);
+    const T m = max_abs(omega.x, omega.y, omega.z);
+    if (!is_finite(m)) return len * dt;
+    const T r = length(omega / m), rdt = r * dt;  // r in [1, √3]
+    return product_mod(m, is_finite(rdt) ? rdt : dt, T(4) * pi<T>);
+}
 }  // namespace detail
 
 }  // namespace hamilton

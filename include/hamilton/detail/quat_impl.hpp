@@ -42,7 +42,7 @@ template <class T>
 std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
     if (has_nan(q)) return std::nullopt;
     const T m = max_abs(q);
-    if (m == T(0)) return std::nullopt;
+    if (is_zero(m)) return std::nullopt;
     if (is_inf(m)) {
         auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
         return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});

@@ -44,7 +44,7 @@ std::to_chars_result write_real_printf(char* first, char* last, T v) noexcept {
     using lim = std::numeric_limits<T>;
     char buf[max_number_chars<T> + 16];
     std::size_t n = 0;
-    for (int prec = std::fabs(v) < lim::min() ? 1 : lim::digits10; prec <= lim::max_digits10; ++prec) {
+    for (int prec = std::fabs(v) < (lim::min)() ? 1 : lim::digits10; prec <= lim::max_digits10; ++prec) {
         const int len = std::snprintf(buf, sizeof buf, "%.*Lg", prec, static_cast<long double>(v));
         if (len <= 0 || static_cast<std::size_t>(len) >= sizeof buf) continue;
         n = fix_decimal_point(buf, static_cast<std::size_t>(len), std::localeconv()->decimal_point);

@@ -21,6 +21,15 @@
 
 // 1 when the standard library has floating-point std::to_chars/std::from_chars (libstdc++ 11+,
 // MSVC 2019+); may be predefined to 0 to force the printf/strtod paths.
+// MinGW: long double is the 80-bit x87 format, which msvcrt's printf/strtold treat as double.
+// MinGW-w64's libstdc++ selects MinGW's own stdio (__USE_MINGW_ANSI_STDIO=1), which handles it; a
+// project that turns that off would get wrong long double text, so it is refused.
+#if defined(__MINGW32__) && defined(__USE_MINGW_ANSI_STDIO)
+#if !__USE_MINGW_ANSI_STDIO
+#error "hamilton/io.hpp: __USE_MINGW_ANSI_STDIO=0 selects msvcrt's printf, which cannot read or write MinGW's 80-bit long double"
+#endif
+#endif
+
 #ifndef HAMILTON_DETAIL_IO_CHARCONV
 #if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L
 #define HAMILTON_DETAIL_IO_CHARCONV 1
@@ -140,12 +149,15 @@ parse_errc read_real_strto(const char* first, const char* last, T& out) noexcept
     const long long shift = static_cast<long long>(pending_zeros);  // trailing zeros dropped
     if (n == 0) { out = T(0); return parse_errc::ok; }
     long long e = 0;
-    if (p != last) {  // exponent: saturate, any value beyond ±10^6 is out of range anyway
+    if (p != last) {
+        // The exponent saturates at 10^17: past every digit count a text can have (frac and shift
+        // count characters), so e - frac + shift stays exact, and a saturated e is out of range
+        // whatever the digits before it (10^6 was not: "0.<10^6 zeros>1e10000000" read as 1).
         ++p;
         bool neg = false;
         if (*p == '+' || *p == '-') neg = *p++ == '-';
         for (; p != last; ++p)
-            if (e < 1000000) e = e * 10 + (*p - '0');
+            if (e < 100000000000000000LL) e = e * 10 + (*p - '0');
         if (neg) e = -e;
     }
     long long exp10 = e - frac + shift;
@@ -158,7 +170,7 @@ parse_errc read_real_strto(const char* first, const char* last, T& out) noexcept
     errno = saved;
     if (end == buf) return parse_errc::unexpected_character;  // cannot happen: digits only
     // Subnormal results may set ERANGE; only overflow (inf) and underflow to zero are errors.
-    if (std::isinf(v) || v == T(0)) return parse_errc::out_of_range;
+    if (detail::is_inf(v) || detail::is_zero(v)) return parse_errc::out_of_range;
     out = v;
     return parse_errc::ok;
 }
@@ -298,7 +310,7 @@ parse_outcome<T> parse(const char* first, const char* last) noexcept {
 template <class T>
 bool same_text_value(T a, T b) noexcept {
     if (std::signbit(a) != std::signbit(b)) return false;
-    return a == b || (std::isnan(a) && std::isnan(b));
+    return detail::equal(a, b) || (detail::is_nan(a) && detail::is_nan(b));
 }
 
 }  // namespace detail
