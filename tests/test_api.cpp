@@ -19,6 +19,22 @@ struct takes_scalar : false_type {};
 template <class S>
 struct takes_scalar<S, void_t<decltype(from_axis_angle(vec3f{}, declval<S>())),
                               decltype(slerp(quatf{}, quatf{}, declval<S>()))>> : true_type {};
+// True when every scalar parameter of the 0.2.0 rigid-motion functions takes S with float
+// quaternions, vectors and matrices (before this change only S = float compiled).
+template <class S, class = void>
+struct new_functions_take_scalar : false_type {};
+template <class S>
+struct new_functions_take_scalar<
+    S, void_t<decltype(world_angular_velocity(quatf{}, quatf{}, declval<S>())),
+              decltype(local_angular_velocity(quatf{}, quatf{}, declval<S>())),
+              decltype(rotate_towards(quatf{}, quatf{}, declval<S>())),
+              decltype(rotation_spline_segment(quatf{}, declval<S>(), quatf{}, declval<S>(), quatf{}, declval<S>(),
+                                               quatf{}, declval<S>(), declval<S>())),
+              decltype(rotation_spline(declval<const quatf*>(), declval<const float*>(), size_t{}, declval<S>())),
+              decltype(sclerp(dualquatf{}, dualquatf{}, declval<S>())),
+              decltype(is_unit(dualquatf{}, declval<S>())),
+              decltype(try_from_mat4(mat4f{}, declval<S>())),
+              decltype(try_decompose_trs(mat4f{}, declval<S>()))>> : true_type {};
 }  // namespace
 
 
@@ -51,6 +67,27 @@ TEST_CASE("scalar parameters of any arithmetic type are converted to T, not dedu
     // A quaternion or vector is not a scalar: these stay rejected.
     STATIC_REQUIRE(takes_scalar<double>::value && takes_scalar<int>::value && takes_scalar<long double>::value);
     STATIC_REQUIRE(!takes_scalar<quatf>::value && !takes_scalar<vec3f>::value);
+}
+
+TEST_CASE("scalar parameters of the rigid-motion functions are converted to T, not deduced", "[api]") {
+    const quatf a{}, b = from_axis_angle(vec3f{0, 0, 1}, 1.0), c = from_axis_angle(vec3f{1, 0, 0}, 0.5);
+    CHECK(world_angular_velocity(a, b, 1.0 / 64) == world_angular_velocity(a, b, 1.0f / 64));
+    CHECK(local_angular_velocity(a, b, 2) == local_angular_velocity(a, b, 2.0f));
+    CHECK(rotate_towards(a, b, 0.25) == rotate_towards(a, b, 0.25f));
+    CHECK(rotation_spline_segment(a, -1, a, 0.0, b, 1.0L, c, 2u, 0.5) ==
+          rotation_spline_segment(a, -1.0f, a, 0.0f, b, 1.0f, c, 2.0f, 0.5f));
+    const quatf keys_f[] = {a, b, c};
+    const float times_f[] = {0, 1, 3};
+    CHECK(rotation_spline(keys_f, times_f, 3, 1.5) == rotation_spline(keys_f, times_f, 3, 1.5f));
+    const dualquatf p = from_rotation_translation(b, vec3f{1, 2, 3}), q = from_translation(vec3f{0, 1, 0});
+    CHECK(sclerp(p, q, 0.5) == sclerp(p, q, 0.5f));
+    CHECK(is_unit(p, 1e-5) == is_unit(p, 1e-5f));
+    const mat4f m = to_mat4(p);
+    CHECK(try_from_mat4(m, 1e-3)->real == try_from_mat4(m, 1e-3f)->real);
+    CHECK(try_decompose_trs(m, 1e-3)->rotation == try_decompose_trs(m, 1e-3f)->rotation);
+    STATIC_REQUIRE(new_functions_take_scalar<double>::value && new_functions_take_scalar<int>::value &&
+                   new_functions_take_scalar<long double>::value && new_functions_take_scalar<float>::value);
+    STATIC_REQUIRE(!new_functions_take_scalar<quatf>::value && !new_functions_take_scalar<vec3f>::value);
 }
 
 TEST_CASE("vector_part and real_part under using namespace std and hamilton", "[api]") {

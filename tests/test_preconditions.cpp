@@ -6,6 +6,7 @@
 #include "support/support.hpp"
 
 #include <hamilton/batch.hpp>
+#include <hamilton/dualquat.hpp>
 #include <hamilton/interpolation.hpp>
 
 #include <cmath>
@@ -69,6 +70,39 @@ TEMPLATE_TEST_CASE("every unit_* parameter is HAMILTON_ASSERT-checked", "[precon
         check_unit_precondition<T>(g, [&](const Q& q) { (void)squad(u, w, u, q, 0.5); });
         check_unit_precondition<T>(g, [&](const Q& q) { (void)integrate_world_angular_velocity(q, v, 0.1); });
         check_unit_precondition<T>(g, [&](const Q& q) { (void)integrate_local_angular_velocity(q, v, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)world_angular_velocity(q, u, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)world_angular_velocity(u, q, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)local_angular_velocity(q, u, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)local_angular_velocity(u, q, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)rotate_towards(q, u, 0.1); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)rotate_towards(u, q, 0.1); });
+        // Checked whatever t is: also at t <= t0 and t >= t1, where the result is a key as given.
+        for (const double t : {-1.0, 0.5, 2.0}) {
+            check_unit_precondition<T>(g, [&](const Q& q) {
+                (void)rotation_spline_segment(q, -1, u, 0, w, 1, u, 2, t);
+            });
+            check_unit_precondition<T>(g, [&](const Q& q) {
+                (void)rotation_spline_segment(u, -1, q, 0, w, 1, u, 2, t);
+            });
+            check_unit_precondition<T>(g, [&](const Q& q) {
+                (void)rotation_spline_segment(u, -1, w, 0, q, 1, u, 2, t);
+            });
+            check_unit_precondition<T>(g, [&](const Q& q) {
+                (void)rotation_spline_segment(u, -1, w, 0, u, 1, q, 2, t);
+            });
+            check_unit_precondition<T>(g, [&](const Q& q) {
+                const Q keys[] = {u, w, u, q, w};  // one bad key among good ones, away from t's segment
+                const T times[] = {0, 1, 2, 3, 4};
+                (void)rotation_spline(keys, times, 5, t);
+            });
+        }
+    }
+    SECTION("dualquat.hpp") {
+        const dualquat<T> rigid = from_rotation_translation(w, c);
+        // A dual quaternion is checked by its real part; the dual part is free.
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)transform_point(dualquat<T>{q, rigid.dual}, v); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)transform_vector(dualquat<T>{q, rigid.dual}, v); });
+        check_unit_precondition<T>(g, [&](const Q& q) { (void)to_screw(dualquat<T>{q, rigid.dual}); });
     }
     SECTION("batch.hpp") {
         check_unit_precondition<T>(g, [&](const Q& q) { rotate(q, in.data(), out.data(), in.size()); });

@@ -7,7 +7,9 @@
 #include <limits>
 #include <optional>
 
+#include "detail/decompose_impl.hpp"
 #include "detail/fp.hpp"
+#include "detail/traits.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -23,13 +25,6 @@ struct trs {
     quat<T> rotation{};             ///< unit, w >= 0
     vec3<T> scale{T(1), T(1), T(1)};  ///< at most scale.x negative (a reflection), see try_decompose_trs
 };
-
-namespace detail {
-/// The default largest |cos| between two of m's axes that try_decompose_trs accepts as
-/// perpendicular: 2^(-digits/2), float 2.4e-4, double 1.5e-8.
-template <class T>
-inline constexpr T trs_tolerance = pow2<T>(-std::numeric_limits<T>::digits / 2);
-}  // namespace detail
 
 /// The matrix T · R · S of p: translate(p.translation) * to_mat3(p.rotation) * diag(p.scale).
 template <class T>
@@ -48,9 +43,11 @@ constexpr mat4<T> to_mat4(const trs<T>& p) noexcept {
 /// tolerance_cos in magnitude (shear, including the shear a non-uniform parent scale gives a rotated
 /// child). Any scale magnitude from the smallest subnormal up works: columns are normalized with exact
 /// rescaling. With the default tolerance, m built from T · R · S in T decomposes to within a few
-/// ulps of the parts (scale signs: see above).
-template <class T>
-std::optional<trs<T>> try_decompose_trs(const mat4<T>& m, T tolerance_cos = detail::trs_tolerance<T>) noexcept {
+/// ulps of the parts (scale signs: see above). tolerance_cos of any arithmetic type.
+template <class T, class S = T, detail::if_arithmetic<S> = 0>
+std::optional<trs<T>> try_decompose_trs(const mat4<T>& m,
+                                        S tolerance_cos_any = static_cast<S>(detail::trs_tolerance<T>)) noexcept {
+    const T tolerance_cos = static_cast<T>(tolerance_cos_any);
     for (T e : m.data)
         if (detail::is_nan(e) || detail::is_inf(e)) return std::nullopt;
     if (m(3, 0) != T(0) || m(3, 1) != T(0) || m(3, 2) != T(0) || m(3, 3) != T(1)) return std::nullopt;

@@ -125,9 +125,11 @@ constexpr dualquat<T> combined_conjugate(const dualquat<T>& dq) noexcept {
 }
 
 /// True when | |real|² - 1 | <= tolerance and |real · dual| <= tolerance max(1, |dual|): a rigid
-/// motion to that tolerance. NaN gives false.
-template <class T>
-inline bool is_unit(const dualquat<T>& dq, T tolerance = T(16) * std::numeric_limits<T>::epsilon()) noexcept {
+/// motion to that tolerance (of any arithmetic type). NaN gives false.
+template <class T, class S = T, detail::if_arithmetic<S> = 0>
+inline bool is_unit(const dualquat<T>& dq,
+                    S tolerance_any = static_cast<S>(T(16) * std::numeric_limits<T>::epsilon())) noexcept {
+    const T tolerance = static_cast<T>(tolerance_any);
     const T dual_len = length(dq.dual);
     return detail::abs(length_squared(dq.real) - T(1)) <= tolerance &&
            detail::abs(dot(dq.real, dq.dual)) <= tolerance * (dual_len > T(1) ? dual_len : T(1));
@@ -182,10 +184,12 @@ constexpr mat4<T> to_mat4(const dualquat<T>& dq) noexcept {
 /// The dual quaternion of a rigid 4×4 matrix (real with w >= 0), or nothing when m is not rigid: a
 /// non-finite entry, a bottom row other than exactly 0 0 0 1 (projective), or a linear part that is
 /// not a rotation to within `tolerance` (max |MᵀM - I| entry; default √ε: scale, shear, reflection,
-/// singular). GLM's dualquat_cast has no such test and returns a non-unit answer instead.
-template <class T>
-inline std::optional<dualquat<T>> try_from_mat4(const mat4<T>& m,
-                                               T tolerance = std::sqrt(std::numeric_limits<T>::epsilon())) noexcept {
+/// singular; of any arithmetic type). GLM's dualquat_cast has no such test and returns a non-unit
+/// answer instead.
+template <class T, class S = T, detail::if_arithmetic<S> = 0>
+inline std::optional<dualquat<T>> try_from_mat4(
+    const mat4<T>& m, S tolerance_any = static_cast<S>(std::sqrt(std::numeric_limits<T>::epsilon()))) noexcept {
+    const T tolerance = static_cast<T>(tolerance_any);
     quat<T> r;
     vec3<T> t;
     if (!detail::dq_from_rigid(m, tolerance, r, t)) return std::nullopt;
@@ -244,9 +248,10 @@ inline dualquat<T> from_screw(const screw<T>& s) noexcept {
 /// taken as -b when a.real · b.real < 0, so the relative angle is at most π. a and b are normalized
 /// first. Exactly normalize(a) at t = 0, within rounding of ±normalize(b) at t = 1; no 0/0 for a pure
 /// translation, zero angle or a half turn. Extrapolates for t outside [0, 1]. NaN in (t included),
-/// NaN out; zero real parts normalize to the identity.
-template <class T>
-inline dualquat<T> sclerp(const dualquat<T>& a, const dualquat<T>& b, T t) noexcept {
+/// NaN out; zero real parts normalize to the identity. t of any arithmetic type.
+template <class T, class S, detail::if_arithmetic<S> = 0>
+inline dualquat<T> sclerp(const dualquat<T>& a, const dualquat<T>& b, S t_any) noexcept {
+    const T t = static_cast<T>(t_any);
     if (detail::is_nan(t)) return {detail::nan_quat<T>(), detail::nan_quat<T>()};
     const dualquat<T> na = normalize(a);
     dualquat<T> nb = normalize(b);

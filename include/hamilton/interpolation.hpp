@@ -142,9 +142,12 @@ quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& l
 /// the shortest arc: to_rotation_vector(q1 q0^-1) / dt, so |ω dt| <= π and
 /// integrate_world_angular_velocity(q0, ω, dt) ≡ q1. q1 == q0 or q1 == -q0 (the same orientation)
 /// gives exactly zero, whatever FMA contraction does to the product; dt = 0 gives the zero vector
-/// (no motion can be inferred); dt < 0 is allowed (time runs back). NaN in, NaN out.
-template <class T>
-vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
+/// (no motion can be inferred); dt < 0 is allowed (time runs back). NaN in, NaN out. unit_q0 and
+/// unit_q1 are HAMILTON_ASSERT-checked (as slerp's); dt of any arithmetic type.
+template <class T, class S, detail::if_arithmetic<S> = 0>
+vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S dt_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q0) && detail::is_unit_quat(unit_q1));
+    const T dt = static_cast<T>(dt_any);
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
     if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(unit_q1 * conjugate(unit_q0)) / dt;
@@ -152,9 +155,11 @@ vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T
 
 /// As world_angular_velocity, about the body's own axes: to_rotation_vector(q0^-1 q1) / dt, the
 /// inverse of integrate_local_angular_velocity; equal to rotate(conjugate(q0), world velocity).
-/// Same results for dt = 0, q1 ≡ -q0 and NaN.
-template <class T>
-vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T dt) noexcept {
+/// Same results for dt = 0, q1 ≡ -q0 and NaN; the same checks and scalar rule.
+template <class T, class S, detail::if_arithmetic<S> = 0>
+vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S dt_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_q0) && detail::is_unit_quat(unit_q1));
+    const T dt = static_cast<T>(dt_any);
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
     if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(conjugate(unit_q0) * unit_q1) / dt;
@@ -164,9 +169,12 @@ vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, T
 /// (bitwise, its sign as given) once angle_between(from, to) <= max_angle_rad or the angle is 0,
 /// else slerp(from, to, max_angle_rad / angle). A negative max_angle_rad turns away from `to` along
 /// the same arc by |max_angle_rad|, stopping at the rotation π from `to` (Unity's RotateTowards
-/// also moves away for a negative step; it does not stop). NaN in, NaN out.
-template <class T>
-quat<T> rotate_towards(const quat<T>& unit_from, const quat<T>& unit_to, T max_angle_rad) noexcept {
+/// also moves away for a negative step; it does not stop). NaN in, NaN out. unit_from and unit_to
+/// are HAMILTON_ASSERT-checked; max_angle_rad of any arithmetic type.
+template <class T, class S, detail::if_arithmetic<S> = 0>
+quat<T> rotate_towards(const quat<T>& unit_from, const quat<T>& unit_to, S max_angle_rad_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_from) && detail::is_unit_quat(unit_to));
+    const T max_angle_rad = static_cast<T>(max_angle_rad_any);
     if (detail::has_nan(unit_from) || detail::has_nan(unit_to) || detail::is_nan(max_angle_rad))
         return detail::nan_quat<T>();
     const T angle = angle_between(unit_from, unit_to);
@@ -189,10 +197,16 @@ quat<T> rotate_towards(const quat<T>& unit_from, const quat<T>& unit_to, T max_a
 /// t <= t0 gives q0 and t >= t1 gives q1 exactly (no extrapolation; t0 == t1 never divides).
 /// Keys on one great arc at a constant angular speed give slerp, whatever the times. Inside a
 /// segment the sign follows q0 (the curve reaches ±q1); align key signs (dot >= 0 between
-/// neighbours) for a quaternion-continuous output. NaN in, NaN out.
-template <class T>
-quat<T> rotation_spline_segment(const quat<T>& unit_prev, T t_prev, const quat<T>& unit_q0, T t0,
-                                const quat<T>& unit_q1, T t1, const quat<T>& unit_next, T t_next, T t) noexcept {
+/// neighbours) for a quaternion-continuous output. NaN in, NaN out. The four keys are
+/// HAMILTON_ASSERT-checked for every t; the five times may each be of any arithmetic type.
+template <class T, class Sp, class S0, class S1, class Sn, class St, detail::if_all_arithmetic<Sp, S0, S1, Sn, St> = 0>
+quat<T> rotation_spline_segment(const quat<T>& unit_prev, Sp t_prev_any, const quat<T>& unit_q0, S0 t0_any,
+                                const quat<T>& unit_q1, S1 t1_any, const quat<T>& unit_next, Sn t_next_any,
+                                St t_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_prev) && detail::is_unit_quat(unit_q0) &&
+                    detail::is_unit_quat(unit_q1) && detail::is_unit_quat(unit_next));
+    const T t_prev = static_cast<T>(t_prev_any), t0 = static_cast<T>(t0_any), t1 = static_cast<T>(t1_any),
+            t_next = static_cast<T>(t_next_any), t = static_cast<T>(t_any);
     if (detail::is_nan(t) || detail::is_nan(t0) || detail::is_nan(t1)) return detail::nan_quat<T>();
     if (t <= t0) return unit_q0;
     if (t >= t1) return unit_q1;
@@ -217,8 +231,14 @@ quat<T> rotation_spline_segment(const quat<T>& unit_prev, T t_prev, const quat<T
 /// keys i - 1 .. i + 2 where they exist. Passes through every key exactly, C1 in angular velocity,
 /// no heap. t before the first key gives keys[0], after the last keys[n - 1]; n = 1 gives keys[0];
 /// n = 0 gives the identity. Repeated times are keys that the search skips. NaN t gives NaN.
-template <class T>
-quat<T> rotation_spline(const quat<T>* unit_keys, const T* times, std::size_t n, T t) noexcept {
+/// Every unit_keys[i] is HAMILTON_ASSERT-checked (a separate loop, gone when assertions are off);
+/// t of any arithmetic type (times stays const T*).
+template <class T, class S, detail::if_arithmetic<S> = 0>
+quat<T> rotation_spline(const quat<T>* unit_keys, const T* times, std::size_t n, S t_any) noexcept {
+    for (std::size_t i = 0; i < n; ++i) {
+        HAMILTON_ASSERT(detail::is_unit_quat(unit_keys[i]));
+    }
+    const T t = static_cast<T>(t_any);
     if (n == 0) return {};
     if (detail::is_nan(t)) return detail::nan_quat<T>();
     if (n == 1 || t <= times[0]) return unit_keys[0];

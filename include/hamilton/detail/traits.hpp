@@ -13,6 +13,10 @@ namespace hamilton::detail {
 template <class S>
 using if_arithmetic = std::enable_if_t<std::is_arithmetic_v<S>, int>;
 
+// if_arithmetic for several scalar parameters at once (rotation_spline_segment's five times).
+template <class... S>
+using if_all_arithmetic = std::enable_if_t<(std::is_arithmetic_v<S> && ...), int>;
+
 // The precondition of every parameter named unit_*: |n - 1| <= unit_tolerance<T> for n = |q|²,
 // with unit_tolerance = 64 ε_float for every T. Why ε of float and not of T: a unit quaternion
 // rounded to float and widened (quatd(qf), a float asset in a double pipeline, a long double
