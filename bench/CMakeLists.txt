@@ -1,13 +1,30 @@
 # SPDX-License-Identifier: MIT
-# The rotate-point benchmark, built twice: with -O2 and no -march (as many games ship), and with
+# The benchmark, built twice per compiler: with -O2 and no -march (as many games ship), and with
 # -O3 -march=native. CTest runs each once in --quick mode (label bench, no timing asserted); the
-# `run` target (the README's main job) runs both in full, prints the summaries, writes
-# bench-<build>.csv and, when gnuplot is installed, draws bench.png with plot.sh.
+# `run` target (the README's main job) runs them all in full, one after the other, prints the
+# summaries, writes bench-<compiler>-<build>.csv and summary-<compiler>-<build>.txt and, when gnuplot
+# is installed, draws bench.png with plot.sh. When the project's compiler is g++ and clang++ is
+# installed, `run` also configures and builds the same benchmark with clang++ in a sub-build
+# (bench/clang, the same flags) and runs it after the g++ builds, so one main job measures both.
 find_package(Catch2 2 REQUIRED)
 find_package(glm REQUIRED)
 include(CheckCXXCompilerFlag)
 
 option(HAMILTON_BENCH_NATIVE "Also build the benchmark with -O3 -march=native" ON)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(_cc g++)
+  find_program(HAMILTON_CLANGXX NAMES clang++ clang++-14)
+  set(_clang_default OFF)
+  if(HAMILTON_CLANGXX)
+    set(_clang_default ON)
+  endif()
+  option(HAMILTON_BENCH_CLANG "Also build and run the benchmark with clang++ (a sub-build of the run target)"
+         ${_clang_default})
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(_cc clang)
+else()
+  set(_cc ${CMAKE_CXX_COMPILER_ID})
+endif()
 check_cxx_compiler_flag(-march=native HAMILTON_HAS_MARCH_NATIVE)
 
 if(NOT TARGET run)
@@ -35,15 +52,20 @@ foreach(_b IN LISTS _bench_builds)
   target_compile_options(${_exe} PRIVATE ${_bench_opts_${_b}})
   string(REPLACE ";" " " _extra "${_bench_opts_${_b}}")
   string(STRIP "${_base_flags} ${_extra}" _flags)
-  target_compile_definitions(${_exe} PRIVATE HAMILTON_BENCH_LABEL="${_b}" HAMILTON_BENCH_FLAGS="${_flags}")
+  set(_native 0)
+  if(_b STREQUAL "O3-native")
+    set(_native 1)
+  endif()
+  target_compile_definitions(${_exe} PRIVATE HAMILTON_BENCH_LABEL="${_cc}-${_b}" HAMILTON_BENCH_FLAGS="${_flags}"
+                                             HAMILTON_BENCH_NATIVE=${_native})
   add_test(NAME bench_${_id}_quick COMMAND ${_exe} --quick)
   set_tests_properties(bench_${_id}_quick PROPERTIES LABELS bench)
-  set(_csv ${CMAKE_CURRENT_BINARY_DIR}/bench-${_b}.csv)
+  set(_csv ${CMAKE_CURRENT_BINARY_DIR}/bench-${_cc}-${_b}.csv)
   list(APPEND _csvs ${_csv})
   add_custom_target(run_bench_${_id}
-    COMMAND ${_exe} --csv ${_csv}
+    COMMAND ${_exe} --csv ${_csv} --summary ${CMAKE_CURRENT_BINARY_DIR}/summary-${_cc}-${_b}.txt
     DEPENDS ${_exe} USES_TERMINAL WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    COMMENT "benchmark ${_b} (full run)")
+    COMMENT "benchmark ${_cc} ${_b} (full run)")
   if(_runs)
     # One benchmark at a time: two running together would share the cores and the memory bus.
     list(GET _runs -1 _prev)
@@ -51,6 +73,43 @@ foreach(_b IN LISTS _bench_builds)
   endif()
   list(APPEND _runs run_bench_${_id})
 endforeach()
+
+if(HAMILTON_BENCH_CLANG)
+  # The same project configured with clang++ and only its benchmark executables built; not part of
+  # `all` (the test presets do not pay for it), only of `run`.
+  include(ExternalProject)
+  set(_clang_dir ${CMAKE_CURRENT_BINARY_DIR}/clang)
+  set(_clang_targets)
+  foreach(_b IN LISTS _bench_builds)
+    string(MAKE_C_IDENTIFIER ${_b} _id)
+    list(APPEND _clang_targets --target bench_rotate_${_id})
+  endforeach()
+  ExternalProject_Add(hamilton_bench_clang
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}
+    BINARY_DIR ${_clang_dir}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${HAMILTON_CLANGXX} -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+               "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCMAKE_CXX_FLAGS_${_bt}=${CMAKE_CXX_FLAGS_${_bt}}"
+               -DCMAKE_CXX_EXTENSIONS=${CMAKE_CXX_EXTENSIONS} -DHAMILTON_BUILD_TESTS=OFF
+               -DHAMILTON_BUILD_EXAMPLES=OFF -DHAMILTON_INSTALL=OFF -DHAMILTON_BENCH_NATIVE=${HAMILTON_BENCH_NATIVE}
+    BUILD_COMMAND ${CMAKE_COMMAND} --build ${_clang_dir} ${_clang_targets}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    EXCLUDE_FROM_ALL ON
+    USES_TERMINAL_CONFIGURE ON USES_TERMINAL_BUILD ON)
+  foreach(_b IN LISTS _bench_builds)
+    string(MAKE_C_IDENTIFIER ${_b} _id)
+    set(_csv ${CMAKE_CURRENT_BINARY_DIR}/bench-clang-${_b}.csv)
+    list(APPEND _csvs ${_csv})
+    add_custom_target(run_bench_clang_${_id}
+      COMMAND ${_clang_dir}/bench/bench_rotate_${_id} --csv ${_csv}
+              --summary ${CMAKE_CURRENT_BINARY_DIR}/summary-clang-${_b}.txt
+      DEPENDS hamilton_bench_clang USES_TERMINAL WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      COMMENT "benchmark clang ${_b} (full run)")
+    list(GET _runs -1 _prev)
+    add_dependencies(run_bench_clang_${_id} ${_prev})
+    list(APPEND _runs run_bench_clang_${_id})
+  endforeach()
+endif()
 
 find_program(HAMILTON_GNUPLOT gnuplot)
 if(HAMILTON_GNUPLOT)

@@ -2,7 +2,8 @@
 // Rotating many points: hamilton's single-point loop and batch API against GLM 0.9.9.8 in the same
 // binary, on the same non-identity inputs, at three sizes (L1, L2, memory), float and double.
 // After Catch2's report it prints ns per point and the speed-up over GLM's q * v loop, and with
-// --csv FILE writes the same numbers for bench/plot.sh. --quick: few samples, small N (CTest).
+// --csv FILE writes the same numbers for bench/plot.sh, --summary FILE the summary text.
+// --quick: few samples, small N (CTest).
 #define CATCH_CONFIG_ENABLE_BENCHMARKING
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
@@ -14,10 +15,13 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
+#include <glm/mat3x4.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -29,6 +33,9 @@
 
 #ifndef HAMILTON_BENCH_LABEL
 #define HAMILTON_BENCH_LABEL "unlabelled"
+#endif
+#ifndef HAMILTON_BENCH_NATIVE
+#define HAMILTON_BENCH_NATIVE 0  // 1: built with -O3 -march=native (the goals differ)
 #endif
 #ifndef HAMILTON_BENCH_FLAGS
 #define HAMILTON_BENCH_FLAGS "unknown"
@@ -54,16 +61,54 @@ const char* const methods[] = {
     "copy loop (plain stores)",
     "hamilton pairs batch",
     "glm pairs q[i]*v[i] loop",
+    "hamilton pairs SoA batch",
 };
 const char* const reference_method = "glm q*v loop";
 
-// Other operations over arrays of quaternions (N = 1024), each against its GLM counterpart.
-const char* const extras[][2] = {
-    {"hamilton normalize loop", "glm normalize loop"},
-    {"hamilton slerp loop", "glm slerp loop"},
-    {"hamilton product chain", "glm product chain"},
-    {"hamilton to_mat3 loop", "glm mat3_cast loop"},
-    {"hamilton from_mat3 loop", "glm quat_cast loop"},
+// The other operations, each against the plain GLM loop of the same work, measured at several N
+// with inputs that differ from element to element. kind: a scalar function in a loop (goal: at least
+// as fast as GLM everywhere), a batch kernel (goal at 1 Ki float: 2x GLM at -O3 -march=native, 3x
+// at -O2; at 4 Mi within 1.2x of a memcpy of the same bytes), or the pairs rotation in the
+// structure-of-arrays layout (goal at 1 Ki float: 1.8x and 3x).
+enum class kind { scalar, kernel, pairs_soa };
+struct comparison {
+    const char* op;
+    const char* ours;
+    const char* glm;
+    kind k;
+    // Kernels: the size per element of the memcpy that moves the same bytes (it reads and writes each
+    // byte once, so half of what the kernel reads plus writes), in units of sizeof(T) / 2. 0: none.
+    int copy_half_t;
+};
+const comparison comparisons[] = {
+    {"rotate", "hamilton single-point rotate loop", "glm q*v loop", kind::scalar, 0},
+    {"normalize", "hamilton normalize loop", "glm normalize loop", kind::scalar, 0},
+    {"nlerp", "hamilton nlerp loop", "glm normalize(lerp) loop", kind::scalar, 0},
+    {"slerp", "hamilton slerp loop", "glm slerp loop", kind::scalar, 0},
+    {"product chain", "hamilton product chain", "glm product chain", kind::scalar, 0},
+    {"product a[i]*b[i]", "hamilton product loop", "glm product loop", kind::scalar, 0},
+    {"to_mat3", "hamilton to_mat3 loop", "glm mat3_cast loop", kind::scalar, 0},
+    {"to_mat4", "hamilton to_mat4 loop", "glm mat4_cast loop", kind::scalar, 0},
+    {"from_mat3", "hamilton from_mat3 loop", "glm quat_cast loop", kind::scalar, 0},
+    {"pairs AoS", "hamilton pairs batch", "glm pairs q[i]*v[i] loop", kind::scalar, 0},
+    {"pairs SoA", "hamilton pairs SoA batch", "glm pairs q[i]*v[i] loop", kind::pairs_soa, 10},
+    {"batch normalize", "hamilton batch normalize", "glm normalize loop", kind::kernel, 8},
+    {"batch normalize SoA", "hamilton batch normalize SoA", "glm normalize loop", kind::kernel, 8},
+    {"batch compose", "hamilton batch compose", "glm product loop", kind::kernel, 12},
+    {"batch nlerp", "hamilton batch nlerp", "glm normalize(lerp) loop", kind::kernel, 12},
+    {"batch nlerp t[i]", "hamilton batch nlerp t[i]", "glm normalize(lerp) t[i] loop", kind::kernel,
+     13},
+    {"batch nlerp SoA", "hamilton batch nlerp SoA", "glm normalize(lerp) loop", kind::kernel, 12},
+    {"batch slerp", "hamilton batch slerp", "glm slerp loop", kind::kernel, 12},
+    {"batch slerp t[i]", "hamilton batch slerp t[i]", "glm slerp t[i] loop", kind::kernel, 13},
+    {"palette mat4", "hamilton palette mat4", "glm mat4_cast+t loop", kind::kernel, 23},
+    {"palette mat4 scale", "hamilton palette mat4 scale", "glm mat4_cast+t*s loop", kind::kernel,
+     24},
+    {"palette mat4 xyz scale", "hamilton palette mat4 xyz scale", "glm mat4_cast+t*xyz loop", kind::kernel,
+     26},
+    {"palette 3x4 rows", "hamilton palette 3x4 rows", "glm 3x4 rows loop", kind::kernel, 19},
+    {"palette 3x4 xyz scale", "hamilton palette 3x4 xyz scale", "glm 3x4 rows xyz loop", kind::kernel,
+     22},
 };
 
 // name = "<method> | <type> | <n>"; the listener files each benchmark's median under that key.
@@ -267,73 +312,364 @@ void run_all(const char* type) {
             });
         };
         check_output(d, want_pairs, gl, methods[11]);
+        {
+            std::vector<T> qx(n), qy(n), qz(n), qw(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                qx[i] = d.qs[i].x; qy[i] = d.qs[i].y; qz[i] = d.qs[i].z; qw[i] = d.qs[i].w;
+            }
+            BENCHMARK_ADVANCED(bench_name(methods[12], type, n))(Catch::Benchmark::Chronometer meter) {
+                meter.measure([&] {
+                    rotate(quat_arrays<const T>{qx.data(), qy.data(), qz.data(), qw.data()}, d.ix.data(), d.iy.data(),
+                           d.iz.data(), d.ox.data(), d.oy.data(), d.oz.data(), n);
+                    Catch::Benchmark::keep_memory(d.ox.data());
+                    return d.ox[n / 2] + d.oy[n / 2] + d.oz[n / 2];
+                });
+            };
+            check_output(d, want_pairs, soa, methods[12]);
+        }
     }
 }
 
+std::string copy_name(int half_t) {
+    return "memcpy " + std::to_string(half_t / 2) + (half_t % 2 ? ".5" : "") + " T per element";
+}
+
 template <class T>
-void run_extras(const char* type) {
+void run_ops(const char* type) {
     using gquat = glm::qua<T, glm::defaultp>;
-    using gmat = glm::mat<3, 3, T, glm::defaultp>;
-    const std::size_t n = 1024;
-    data_set<T> d(n);
-    std::vector<quat<T>> qa(n), qout(n);
-    std::vector<gquat> ga(n), gout(n);
-    std::vector<mat3<T>> ms(n);
-    std::vector<gmat> gms(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        qa[i] = d.qs[i] * T(1.5);  // not unit, for normalize
-        ga[i].x = qa[i].x; ga[i].y = qa[i].y; ga[i].z = qa[i].z; ga[i].w = qa[i].w;
-        ms[i] = to_mat3(d.qs[i]);
-        gms[i] = glm::mat3_cast(d.gqs[i]);
+    using gvec3 = glm::vec<3, T, glm::defaultp>;
+    using gvec4 = glm::vec<4, T, glm::defaultp>;
+    using gmat3 = glm::mat<3, 3, T, glm::defaultp>;
+    using gmat4 = glm::mat<4, 4, T, glm::defaultp>;
+    using gmat34 = glm::mat<3, 4, T, glm::defaultp>;  // 3 columns of vec4: the 3x4 row palette's bytes
+    std::vector<std::size_t> sizes{1024, 65536, 4194304};
+    if (quick_mode) sizes = {1000};
+    for (const std::size_t n : sizes) {
+        const bool streaming = n > 65536;  // at 4 Mi only the batch kernels (and their copies) run
+        data_set<T> d(n);
+        // a[i], b[i]: unrelated unit quaternions (every angle between them); g*: the same values for GLM.
+        std::vector<quat<T>> a(d.qs), b(n), nu(n), out(n);
+        std::vector<gquat> ga(d.gqs), gb(n), gnu(n), gout(n);
+        std::vector<T> ts(n), s1(n);
+        std::vector<vec3<T>> tr(n), s3(n);
+        std::vector<gvec3> gtr(n), gs3(n);
+        lcg g{777};
+        for (std::size_t i = 0; i < n; ++i) {
+            b[i] = d.qs[(i * 7 + 3) % n];
+            gb[i] = d.gqs[(i * 7 + 3) % n];
+            nu[i] = a[i] * T(1.5 + 0.4 * g.next());  // not unit, a different length each, for normalize
+            gnu[i].x = nu[i].x; gnu[i].y = nu[i].y; gnu[i].z = nu[i].z; gnu[i].w = nu[i].w;
+            ts[i] = T(0.5 + 0.5 * g.next());
+            s1[i] = T(1.25 + 0.5 * g.next());
+            tr[i] = {T(10 * g.next()), T(10 * g.next()), T(10 * g.next())};
+            s3[i] = {T(1.25 + 0.5 * g.next()), T(1.25 + 0.5 * g.next()), T(1.25 + 0.5 * g.next())};
+            gtr[i] = {tr[i].x, tr[i].y, tr[i].z};
+            gs3[i] = {s3[i].x, s3[i].y, s3[i].z};
+        }
+        const T t = T(0.3);
+        auto run = [&](const char* name, auto&& body) {
+            BENCHMARK_ADVANCED(bench_name(name, type, n))(Catch::Benchmark::Chronometer meter) { meter.measure(body); };
+        };
+        auto qcheck = [&](const char* what, auto&& want) {  // hamilton's last output against GLM's
+            double worst = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+                const quat<T> w = want(i);
+                worst = std::max({worst, std::fabs(double(out[i].x - w.x)), std::fabs(double(out[i].y - w.y)),
+                                  std::fabs(double(out[i].z - w.z)), std::fabs(double(out[i].w - w.w))});
+            }
+            INFO(what << ": worst difference " << worst);
+            CHECK(worst <= 1e3 * double(std::numeric_limits<T>::epsilon()));
+        };
+        auto from_glm = [&](std::size_t i) { return quat<T>{gout[i].x, gout[i].y, gout[i].z, gout[i].w}; };
+        auto glm_align = [](const gquat& p, const gquat& q) { return glm::dot(p, q) < T(0) ? -q : q; };
+
+        // normalize
+        if (!streaming) {
+            run("hamilton normalize loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) out[i] = normalize(nu[i]);
+                return consume(out);
+            });
+        }
+        run("glm normalize loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) gout[i] = glm::normalize(gnu[i]);
+            return consume(gout);
+        });
+        run("hamilton batch normalize", [&] {
+            normalize(nu.data(), out.data(), n);
+            return consume(out);
+        });
+        qcheck("batch normalize", from_glm);
+        {
+            std::vector<T> x(n), y(n), z(n), w(n), ox(n), oy(n), oz(n), ow(n);
+            for (std::size_t i = 0; i < n; ++i) { x[i] = nu[i].x; y[i] = nu[i].y; z[i] = nu[i].z; w[i] = nu[i].w; }
+            run("hamilton batch normalize SoA", [&] {
+                normalize(quat_arrays<const T>{x.data(), y.data(), z.data(), w.data()},
+                          quat_arrays<T>{ox.data(), oy.data(), oz.data(), ow.data()}, n);
+                Catch::Benchmark::keep_memory(ox.data());
+                return ox[n / 2] + ow[n / 2];
+            });
+            for (std::size_t i = 0; i < n; ++i) out[i] = {ox[i], oy[i], oz[i], ow[i]};
+            qcheck("batch normalize SoA", from_glm);
+        }
+
+        // products
+        if (!streaming) {
+            run("hamilton product chain", [&] {  // serially dependent: the latency of one product
+                quat<T> acc = a[0];
+                for (std::size_t i = 1; i < n; ++i) acc = acc * a[i];
+                return acc.x + acc.w;
+            });
+            run("glm product chain", [&] {
+                gquat acc = ga[0];
+                for (std::size_t i = 1; i < n; ++i) acc = acc * ga[i];
+                return acc.x + acc.w;
+            });
+            run("hamilton product loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+                return consume(out);
+            });
+        }
+        run("glm product loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) gout[i] = ga[i] * gb[i];
+            return consume(gout);
+        });
+        run("hamilton batch compose", [&] {
+            compose(a.data(), b.data(), out.data(), n);
+            return consume(out);
+        });
+        qcheck("batch compose", from_glm);
+
+        // nlerp: GLM's lerp with the same shortest-arc sign choice, then normalize
+        if (!streaming) {
+            run("hamilton nlerp loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) out[i] = nlerp(a[i], b[i], t);
+                return consume(out);
+            });
+        }
+        run("glm normalize(lerp) loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) gout[i] = glm::normalize(glm::lerp(ga[i], glm_align(ga[i], gb[i]), t));
+            return consume(gout);
+        });
+        run("hamilton batch nlerp", [&] {
+            nlerp(a.data(), b.data(), t, out.data(), n);
+            return consume(out);
+        });
+        qcheck("batch nlerp", from_glm);
+        {
+            std::vector<T> x(n), y(n), z(n), w(n), bx(n), by(n), bz(n), bw(n), ox(n), oy(n), oz(n), ow(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                x[i] = a[i].x; y[i] = a[i].y; z[i] = a[i].z; w[i] = a[i].w;
+                bx[i] = b[i].x; by[i] = b[i].y; bz[i] = b[i].z; bw[i] = b[i].w;
+            }
+            run("hamilton batch nlerp SoA", [&] {
+                nlerp(quat_arrays<const T>{x.data(), y.data(), z.data(), w.data()},
+                      quat_arrays<const T>{bx.data(), by.data(), bz.data(), bw.data()}, t,
+                      quat_arrays<T>{ox.data(), oy.data(), oz.data(), ow.data()}, n);
+                Catch::Benchmark::keep_memory(ox.data());
+                return ox[n / 2] + ow[n / 2];
+            });
+            for (std::size_t i = 0; i < n; ++i) out[i] = {ox[i], oy[i], oz[i], ow[i]};
+            qcheck("batch nlerp SoA", from_glm);
+        }
+        run("glm normalize(lerp) t[i] loop", [&] {
+            for (std::size_t i = 0; i < n; ++i)
+                gout[i] = glm::normalize(glm::lerp(ga[i], glm_align(ga[i], gb[i]), ts[i]));
+            return consume(gout);
+        });
+        run("hamilton batch nlerp t[i]", [&] {
+            nlerp(a.data(), b.data(), ts.data(), out.data(), n);
+            return consume(out);
+        });
+        qcheck("batch nlerp t[i]", from_glm);
+
+        // slerp (GLM's takes the shortest arc too)
+        if (!streaming) {
+            run("hamilton slerp loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) out[i] = slerp(a[i], b[i], t);
+                return consume(out);
+            });
+        }
+        run("glm slerp loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) gout[i] = glm::slerp(ga[i], gb[i], t);
+            return consume(gout);
+        });
+        run("hamilton batch slerp", [&] {
+            slerp(a.data(), b.data(), t, out.data(), n);
+            return consume(out);
+        });
+        qcheck("batch slerp", [&](std::size_t i) {  // GLM's result may be the other sign
+            const quat<T> w = from_glm(i);
+            return dot(w, out[i]) < T(0) ? -w : w;
+        });
+        run("glm slerp t[i] loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) gout[i] = glm::slerp(ga[i], gb[i], ts[i]);
+            return consume(gout);
+        });
+        run("hamilton batch slerp t[i]", [&] {
+            slerp(a.data(), b.data(), ts.data(), out.data(), n);
+            return consume(out);
+        });
+
+        // matrices
+        std::vector<mat3<T>> ms(n);
+        std::vector<gmat3> gms(n);
+        if (!streaming) {
+            for (std::size_t i = 0; i < n; ++i) {
+                ms[i] = to_mat3(a[i]);
+                gms[i] = glm::mat3_cast(ga[i]);
+            }
+            run("hamilton to_mat3 loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) ms[i] = to_mat3(a[i]);
+                Catch::Benchmark::keep_memory(ms.data());
+                return ms[n / 2].data[4];
+            });
+            run("glm mat3_cast loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) gms[i] = glm::mat3_cast(ga[i]);
+                Catch::Benchmark::keep_memory(gms.data());
+                return gms[n / 2][1][1];
+            });
+            run("hamilton from_mat3 loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) out[i] = from_mat3(ms[i]);
+                return consume(out);
+            });
+            run("glm quat_cast loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) gout[i] = glm::quat_cast(gms[i]);
+                return consume(gout);
+            });
+            qcheck("from_mat3", [&](std::size_t i) {
+                const quat<T> w = from_glm(i);
+                return dot(w, out[i]) < T(0) ? -w : w;
+            });
+        }
+        std::vector<mat4<T>> m4(n);
+        std::vector<gmat4> gm4(n);
+        if (!streaming) {
+            run("hamilton to_mat4 loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) m4[i] = to_mat4(a[i]);
+                Catch::Benchmark::keep_memory(m4.data());
+                return m4[n / 2].data[5];
+            });
+            run("glm mat4_cast loop", [&] {
+                for (std::size_t i = 0; i < n; ++i) gm4[i] = glm::mat4_cast(ga[i]);
+                Catch::Benchmark::keep_memory(gm4.data());
+                return gm4[n / 2][1][1];
+            });
+        }
+        auto m4_result = [&] {
+            Catch::Benchmark::keep_memory(m4.data());
+            return m4[n / 2].data[5] + m4[n / 2].data[12];
+        };
+        auto gm4_result = [&] {
+            Catch::Benchmark::keep_memory(gm4.data());
+            return gm4[n / 2][1][1] + gm4[n / 2][3][0];
+        };
+        auto mcheck = [&](const char* what, const T* ours, const T* theirs, std::size_t count) {
+            double worst = 0;
+            for (std::size_t k = 0; k < count; ++k) worst = std::max(worst, std::fabs(double(ours[k] - theirs[k])));
+            INFO(what << ": worst difference " << worst);
+            CHECK(worst <= 1e3 * double(std::numeric_limits<T>::epsilon()));
+        };
+        run("glm mat4_cast+t loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                gmat4 m = glm::mat4_cast(ga[i]);
+                m[3] = gvec4(gtr[i], T(1));
+                gm4[i] = m;
+            }
+            return gm4_result();
+        });
+        run("hamilton palette mat4", [&] {
+            to_mat4(a.data(), tr.data(), m4.data(), n);
+            return m4_result();
+        });
+        mcheck("palette mat4", m4.data()->data, &gm4.data()[0][0][0], 16 * n);
+        run("glm mat4_cast+t*s loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                gmat4 m = glm::mat4_cast(ga[i]);
+                m[0] *= s1[i];
+                m[1] *= s1[i];
+                m[2] *= s1[i];
+                m[3] = gvec4(gtr[i], T(1));
+                gm4[i] = m;
+            }
+            return gm4_result();
+        });
+        run("hamilton palette mat4 scale", [&] {
+            to_mat4(a.data(), tr.data(), s1.data(), m4.data(), n);
+            return m4_result();
+        });
+        mcheck("palette mat4 scale", m4.data()->data, &gm4.data()[0][0][0], 16 * n);
+        run("glm mat4_cast+t*xyz loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                gmat4 m = glm::mat4_cast(ga[i]);
+                m[0] *= gs3[i].x;
+                m[1] *= gs3[i].y;
+                m[2] *= gs3[i].z;
+                m[3] = gvec4(gtr[i], T(1));
+                gm4[i] = m;
+            }
+            return gm4_result();
+        });
+        run("hamilton palette mat4 xyz scale", [&] {
+            to_mat4(a.data(), tr.data(), s3.data(), m4.data(), n);
+            return m4_result();
+        });
+        mcheck("palette mat4 xyz scale", m4.data()->data, &gm4.data()[0][0][0], 16 * n);
+        std::vector<T> rows(12 * n);
+        std::vector<gmat34> grows(n);
+        auto rows_result = [&] {
+            Catch::Benchmark::keep_memory(rows.data());
+            return rows[12 * (n / 2) + 5];
+        };
+        auto grows_result = [&] {
+            Catch::Benchmark::keep_memory(grows.data());
+            return grows[n / 2][1][1];
+        };
+        run("glm 3x4 rows loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                const gmat3 r = glm::mat3_cast(ga[i]);
+                grows[i] = gmat34(gvec4(r[0][0], r[1][0], r[2][0], gtr[i].x), gvec4(r[0][1], r[1][1], r[2][1], gtr[i].y),
+                                  gvec4(r[0][2], r[1][2], r[2][2], gtr[i].z));
+            }
+            return grows_result();
+        });
+        run("hamilton palette 3x4 rows", [&] {
+            to_rows3x4(a.data(), tr.data(), rows.data(), n);
+            return rows_result();
+        });
+        mcheck("palette 3x4 rows", rows.data(), &grows.data()[0][0][0], 12 * n);
+        run("glm 3x4 rows xyz loop", [&] {
+            for (std::size_t i = 0; i < n; ++i) {
+                const gmat3 r = glm::mat3_cast(ga[i]);
+                const gvec3 s = gs3[i];
+                grows[i] = gmat34(gvec4(r[0][0] * s.x, r[1][0] * s.y, r[2][0] * s.z, gtr[i].x),
+                                  gvec4(r[0][1] * s.x, r[1][1] * s.y, r[2][1] * s.z, gtr[i].y),
+                                  gvec4(r[0][2] * s.x, r[1][2] * s.y, r[2][2] * s.z, gtr[i].z));
+            }
+            return grows_result();
+        });
+        run("hamilton palette 3x4 xyz scale", [&] {
+            to_rows3x4(a.data(), tr.data(), s3.data(), rows.data(), n);
+            return rows_result();
+        });
+        mcheck("palette 3x4 xyz scale", rows.data(), &grows.data()[0][0][0], 12 * n);
+
+        // The copies the streaming goal compares against, at 4 Mi.
+        if (streaming || quick_mode) {
+            std::vector<int> halves;
+            for (const auto& c : comparisons)
+                if (c.copy_half_t && std::find(halves.begin(), halves.end(), c.copy_half_t) == halves.end())
+                    halves.push_back(c.copy_half_t);
+            for (const int h : halves) {
+                const std::size_t bytes = n * sizeof(T) * std::size_t(h) / 2;
+                std::vector<unsigned char> src(bytes, 1), dst(bytes);
+                run(copy_name(h).c_str(), [&] {
+                    std::memcpy(dst.data(), src.data(), bytes);
+                    Catch::Benchmark::keep_memory(dst.data());
+                    return dst[bytes / 2];
+                });
+            }
+        }
     }
-    const T t = T(0.3);
-    auto run = [&](const char* name, auto&& body) {
-        BENCHMARK_ADVANCED(bench_name(name, type, n))(Catch::Benchmark::Chronometer meter) { meter.measure(body); };
-    };
-    run(extras[0][0], [&] {
-        for (std::size_t i = 0; i < n; ++i) qout[i] = normalize(qa[i]);
-        return consume(qout);
-    });
-    run(extras[0][1], [&] {
-        for (std::size_t i = 0; i < n; ++i) gout[i] = glm::normalize(ga[i]);
-        return consume(gout);
-    });
-    run(extras[1][0], [&] {
-        for (std::size_t i = 0; i + 1 < n; ++i) qout[i] = slerp(d.qs[i], d.qs[i + 1], t);
-        return consume(qout);
-    });
-    run(extras[1][1], [&] {
-        for (std::size_t i = 0; i + 1 < n; ++i) gout[i] = glm::slerp(d.gqs[i], d.gqs[i + 1], t);
-        return consume(gout);
-    });
-    run(extras[2][0], [&] {  // serially dependent: the latency of one product
-        quat<T> acc = d.qs[0];
-        for (std::size_t i = 1; i < n; ++i) acc = acc * d.qs[i];
-        return acc.x + acc.w;
-    });
-    run(extras[2][1], [&] {
-        gquat acc = d.gqs[0];
-        for (std::size_t i = 1; i < n; ++i) acc = acc * d.gqs[i];
-        return acc.x + acc.w;
-    });
-    run(extras[3][0], [&] {
-        for (std::size_t i = 0; i < n; ++i) ms[i] = to_mat3(d.qs[i]);
-        Catch::Benchmark::keep_memory(ms.data());
-        return ms[n / 2].data[4];
-    });
-    run(extras[3][1], [&] {
-        for (std::size_t i = 0; i < n; ++i) gms[i] = glm::mat3_cast(d.gqs[i]);
-        Catch::Benchmark::keep_memory(gms.data());
-        return gms[n / 2][1][1];
-    });
-    run(extras[4][0], [&] {
-        for (std::size_t i = 0; i < n; ++i) qout[i] = from_mat3(ms[i]);
-        return consume(qout);
-    });
-    run(extras[4][1], [&] {
-        for (std::size_t i = 0; i < n; ++i) gout[i] = glm::quat_cast(gms[i]);
-        return consume(gout);
-    });
 }
 
 std::string cpu_model() {
@@ -357,17 +693,33 @@ std::string compiler() {
 #endif
 }
 
+// The summary goes to stdout and, with --summary FILE, to FILE as well.
+std::FILE* summary_file = nullptr;
+void say(const char* format, ...) {
+    std::va_list args;
+    va_start(args, format);
+    if (summary_file) {
+        std::va_list copy;
+        va_copy(copy, args);
+        std::vfprintf(summary_file, format, copy);
+        va_end(copy);
+    }
+    std::vprintf(format, args);
+    va_end(args);
+}
+
 void print_summary(const char* csv_path) {
     std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
     if (csv_path && !csv) std::fprintf(stderr, "cannot write %s\n", csv_path);
-    if (csv) std::fprintf(csv, "build,type,method,n,ns_per_point,speedup_vs_glm\n");
-    std::printf("\n=== hamilton benchmark summary (%s) ===\n", HAMILTON_BENCH_LABEL);
+    if (csv)
+        std::fprintf(csv, "build,type,method,n,ns_per_point,speedup_vs_glm,table,glm_method,goal,vs_memcpy\n");
+    say("\n=== hamilton benchmark summary (%s) ===\n", HAMILTON_BENCH_LABEL);
     char date[32] = "unknown";
     const std::time_t now = std::time(nullptr);
     if (const std::tm* utc = std::gmtime(&now)) std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", utc);
-    std::printf("CPU:      %s\ncompiler: %s\nflags:    %s\ndate:     %s\n", cpu_model().c_str(), compiler().c_str(),
+    say("CPU:      %s\ncompiler: %s\nflags:    %s\ndate:     %s\n", cpu_model().c_str(), compiler().c_str(),
                 HAMILTON_BENCH_FLAGS, date);
-    std::printf("ns per point (median of the samples), and in brackets the speed-up over GLM's q * v loop\n"
+    say("ns per point (median of the samples), and in brackets the speed-up over GLM's q * v loop\n"
                 "in the same run (2.0x = twice as fast as GLM).\n");
     for (const char* type : {"float", "double"}) {
         std::vector<std::size_t> sizes;
@@ -376,38 +728,87 @@ void print_summary(const char* csv_path) {
                 std::find(sizes.begin(), sizes.end(), r.first.n) == sizes.end())
                 sizes.push_back(r.first.n);
         if (sizes.empty()) continue;
-        std::printf("\n%-34s", type);
-        for (std::size_t n : sizes) std::printf(" | %17s", ("N = " + std::to_string(n)).c_str());
-        std::printf("\n");
+        say("\n%-34s", type);
+        for (std::size_t n : sizes) say(" | %17s", ("N = " + std::to_string(n)).c_str());
+        say("\n");
         for (const char* m : methods) {
-            std::printf("%-34s", m);
+            say("%-34s", m);
             for (std::size_t n : sizes) {
                 const auto it = results.find({m, type, n});
                 const auto ref = results.find({reference_method, type, n});
                 if (it == results.end()) {
-                    std::printf(" | %17s", "-");
+                    say(" | %17s", "-");
                     continue;
                 }
                 const double ns = it->second / double(n);
                 const double speedup = ref == results.end() ? 0 : ref->second / it->second;
-                std::printf(" | %7.3f (%5.2fx)", ns, speedup);
-                if (csv) std::fprintf(csv, "%s,%s,%s,%zu,%.5f,%.4f\n", HAMILTON_BENCH_LABEL, type, m, n, ns, speedup);
+                say(" | %7.3f (%5.2fx)", ns, speedup);
+                if (csv)
+                    std::fprintf(csv, "%s,%s,%s,%zu,%.5f,%.4f,points,%s,none,0\n", HAMILTON_BENCH_LABEL, type, m, n, ns,
+                                 speedup, reference_method);
             }
-            std::printf("\n");
+            say("\n");
         }
     }
-    std::printf("\nother operations, N = 1024: ns per element, and the speed-up over the GLM counterpart\n");
-    for (const char* type : {"float", "double"})
-        for (const auto& e : extras) {
-            const auto a = results.find({e[0], type, 1024}), b = results.find({e[1], type, 1024});
-            if (a == results.end() || b == results.end()) continue;
-            std::printf("%-7s %-26s %8.3f (%5.2fx)   %-22s %8.3f\n", type, e[0], a->second / 1024,
-                        b->second / a->second, e[1], b->second / 1024);
-            if (csv)
-                std::fprintf(csv, "%s,%s,%s,1024,%.5f,%.4f\n%s,%s,%s,1024,%.5f,1\n", HAMILTON_BENCH_LABEL, type,
-                             e[0], a->second / 1024, b->second / a->second, HAMILTON_BENCH_LABEL, type, e[1],
-                             b->second / 1024);
+    // The operations against their GLM loops, each with its goal.
+    say("\nother operations and the batch kernels against the plain GLM loop of the same work:\n"
+                "ns per element, the speed-up over GLM (GLM ns / hamilton ns), and the goal; at 4 Mi a batch\n"
+                "kernel's goal is its time against a memcpy of the same bytes (kernel ns / memcpy ns <= 1.2).\n"
+                "'ok' met, 'MISSED' not met, '-' no goal at that size.\n");
+    int missed = 0, met = 0;
+    for (const char* type : {"float", "double"}) {
+        std::vector<std::size_t> sizes;
+        for (const auto& r : results)
+            for (const auto& c : comparisons)
+                if (r.first.type == type && r.first.method == c.glm &&
+                    std::find(sizes.begin(), sizes.end(), r.first.n) == sizes.end())
+                    sizes.push_back(r.first.n);
+        if (sizes.empty()) continue;
+        say("\n%-24s", type);
+        for (std::size_t n : sizes) say(" | %-31s", ("N = " + std::to_string(n)).c_str());
+        say("\n");
+        for (const auto& c : comparisons) {
+            say("%-24s", c.op);
+            for (std::size_t n : sizes) {
+                const auto a = results.find({c.ours, type, n}), b = results.find({c.glm, type, n});
+                if (a == results.end() || b == results.end()) {
+                    say(" | %-31s", "-");
+                    continue;
+                }
+                const double ns = a->second / double(n), ratio = b->second / a->second;
+                char goal[48] = "-";
+                bool has_goal = false, ok = true;
+                double copy_ratio = 0;
+                const bool is_float = std::strcmp(type, "float") == 0;
+                if (n > 65536 && c.copy_half_t) {
+                    const auto m = results.find({copy_name(c.copy_half_t), type, n});
+                    if (m != results.end()) {
+                        copy_ratio = a->second / m->second;
+                        has_goal = true;
+                        ok = copy_ratio <= 1.2;
+                        std::snprintf(goal, sizeof goal, "%.2f cp %s", copy_ratio, ok ? "ok" : "MISSED");
+                    }
+                } else if (c.k == kind::scalar && n <= 65536) {
+                    has_goal = true;
+                    ok = ratio >= 1.0;
+                    std::snprintf(goal, sizeof goal, ">=1 %s", ok ? "ok" : "MISSED");
+                } else if (c.k != kind::scalar && n == 1024 && is_float) {
+                    const double want = c.k == kind::kernel ? (HAMILTON_BENCH_NATIVE ? 2.0 : 3.0)
+                                                            : (HAMILTON_BENCH_NATIVE ? 1.8 : 3.0);
+                    has_goal = true;
+                    ok = ratio >= want;
+                    std::snprintf(goal, sizeof goal, ">=%.1f %s", want, ok ? "ok" : "MISSED");
+                }
+                if (has_goal) (ok ? met : missed) += 1;
+                say(" | %7.3f %5.2fx %-14s", ns, ratio, goal);
+                if (csv)
+                    std::fprintf(csv, "%s,%s,%s,%zu,%.5f,%.4f,ops,%s,%s,%.4f\n", HAMILTON_BENCH_LABEL, type, c.op, n, ns,
+                                 ratio, c.glm, has_goal ? (ok ? "met" : "missed") : "none", copy_ratio);
+            }
+            say("\n");
         }
+    }
+    say("\ngoals met: %d, missed: %d\n", met, missed);
     if (csv) std::fclose(csv);
     std::fflush(stdout);
 }
@@ -418,17 +819,19 @@ CATCH_REGISTER_LISTENER(summary_listener)
 
 TEST_CASE("rotate many points: hamilton and GLM, float", "[bench]") { run_all<float>("float"); }
 TEST_CASE("rotate many points: hamilton and GLM, double", "[bench]") { run_all<double>("double"); }
-TEST_CASE("other operations over arrays: hamilton and GLM", "[bench][extras]") {
-    run_extras<float>("float");
-    run_extras<double>("double");
+TEST_CASE("other operations and the batch kernels: hamilton and GLM, float", "[bench][ops]") { run_ops<float>("float"); }
+TEST_CASE("other operations and the batch kernels: hamilton and GLM, double", "[bench][ops]") {
+    run_ops<double>("double");
 }
 
 int main(int argc, char** argv) {
     const char* csv_path = nullptr;
+    const char* summary_path = nullptr;
     std::vector<char*> rest{argv[0]};
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--quick") == 0) quick_mode = true;
         else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv_path = argv[++i];
+        else if (std::strcmp(argv[i], "--summary") == 0 && i + 1 < argc) summary_path = argv[++i];
         else rest.push_back(argv[i]);
     }
     Catch::Session session;
@@ -444,6 +847,8 @@ int main(int argc, char** argv) {
     }
     if (const int rc = session.applyCommandLine(static_cast<int>(rest.size()), rest.data())) return rc;
     const int failed = session.run();
+    if (summary_path && !(summary_file = std::fopen(summary_path, "w"))) std::fprintf(stderr, "cannot write %s\n", summary_path);
     print_summary(csv_path);
+    if (summary_file) std::fclose(summary_file);
     return failed;
 }

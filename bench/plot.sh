@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Plots ns per point against N for every method, one panel per build (O2, O3-native) and type,
+# Plots ns per point against N for every method, one panel per build (compiler and flags) and type,
 # from the CSV files bench_rotate --csv writes.  Usage: plot.sh out.png|out.svg bench-O2.csv [...]
 set -euo pipefail
 out=$1; shift
 [ $# -ge 1 ] || { echo "usage: $0 out.png|out.svg file.csv..." >&2; exit 2; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-# Only the methods measured at more than one N (the rotate methods, not the single-size extras).
-cat "$@" | grep -v '^build,' | awk -F, '{k=$1","$2","$3; c[k]++; l[NR]=$0; key[NR]=k} END {for (i=1;i<=NR;i++) if (c[key[i]]>1) print l[i]}' > "$tmp/all.csv"
+# The rotate-points table only (column 7 "points"; the operations table is in the summaries), and of
+# it the methods measured at more than one N.
+cat "$@" | grep -v '^build,' | awk -F, '$7=="points"' | awk -F, '{k=$1","$2","$3; c[k]++; l[NR]=$0; key[NR]=k} END {for (i=1;i<=NR;i++) if (c[key[i]]>1) print l[i]}' > "$tmp/all.csv"
 
 case "$out" in
-  *.svg) term="set terminal svg size 1400,1000 dynamic font 'sans,11'" ;;
-  *)     term="set terminal pngcairo size 1400,1000 font 'sans,10'" ;;
+  *.svg) term="set terminal svg size 1400,2000 dynamic font 'sans,11'" ;;
+  *)     term="set terminal pngcairo size 1400,2000 font 'sans,10'" ;;
 esac
 panels=$(awk -F, '{print $1","$2}' "$tmp/all.csv" | awk '!seen[$0]++')
 npanels=$(echo "$panels" | wc -l)
@@ -36,7 +37,7 @@ cols=2; rows=$(( (npanels + cols - 1) / cols ))
     echo "set title '$build, $type'"
     cmd="plot"
     m=0
-    colors=('#1f77b4' '#d62728' '#2ca02c' '#ff7f0e' '#9467bd' '#8c564b' '#e377c2' '#7f7f7f' '#bcbd22' '#17becf' '#000000' '#aec7e8')
+    colors=('#1f77b4' '#d62728' '#2ca02c' '#ff7f0e' '#9467bd' '#8c564b' '#e377c2' '#7f7f7f' '#bcbd22' '#17becf' '#000000' '#aec7e8' '#98df8a')
     while IFS= read -r method; do
       m=$((m + 1))
       f="$tmp/p${p}_m${m}.dat"

@@ -511,4 +511,218 @@ void rotate(const quat<T>* unit_q, const vec3<T>* in, vec3<T>* out, std::size_t 
     detail::rotate_pairs(unit_q, in, out, n);
 }
 
+/// Four arrays holding the x, y, z and w components of quaternions (structure of arrays): element i
+/// is {x[i], y[i], z[i], w[i]}, the four arrays distinct. T may be const (an input view); a view of
+/// T converts to one of const T.
+template <class T>
+struct quat_arrays {
+    T* x;
+    T* y;
+    T* z;
+    T* w;
+    template <class U = T, class = std::enable_if_t<!std::is_const_v<U>>>
+    constexpr operator quat_arrays<const U>() const noexcept {
+        return {x, y, z, w};
+    }
+};
+
+}  // namespace hamilton
+
+// Animation and skinning (pose blending, compose, normalize, palettes, pairs SoA): the kernels.
+#include "detail/batch_anim.hpp"
+
+namespace hamilton {
+
+// Arrays of quaternions, element by element. Aliasing: each output may be one of its inputs exactly
+// (in place); otherwise it must not overlap any input. Each result has the same bits as the
+// single-element function (except where the compiler contracts a * b + c differently in the two
+// loops: g++'s default once the target has FMA), degenerate elements included.
+
+/// out[i] = normalize(in[i]) for i < n.
+template <class T>
+void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, in, n));
+    detail::normalize_kernel<T>(detail::aos_in<T>{in}, detail::aos_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of normalize(in, out, n).
+template <class T>
+void normalize(detail::anim_nondeduced<quat_arrays<const T>> in, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(in, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, in, n));
+    detail::normalize_kernel<T>(detail::soa_in<T>{in}, detail::soa_out<T>{out}, n);
+}
+
+/// out[i] = a[i] * b[i] for i < n: the rotation b[i] followed by a[i] (a parent's pose times a
+/// child's local pose gives the child's pose).
+template <class T>
+void compose(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
+    detail::compose_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::aos_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of compose(a, b, out, n).
+template <class T>
+void compose(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
+             quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
+    detail::compose_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::soa_out<T>{out}, n);
+}
+
+/// Pose blending: out[i] = nlerp(a[i], b[i], t) for i < n (shortest arc, renormalized).
+template <class T>
+void nlerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, quat<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
+    detail::nlerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::one_weight<T>{t},
+                            detail::aos_out<T>{out}, n);
+}
+
+/// Pose blending with a weight per element: out[i] = nlerp(a[i], b[i], t[i]). out must not overlap t.
+template <class T>
+void nlerp(const quat<T>* a, const quat<T>* b, const detail::anim_nondeduced<T>* t, quat<T>* out,
+           std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, n, t, n));
+    detail::nlerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::weights<T>{t},
+                            detail::aos_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of nlerp(a, b, t, out, n).
+template <class T>
+void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
+           detail::anim_nondeduced<T> t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
+    detail::nlerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::one_weight<T>{t},
+                            detail::soa_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of nlerp(a, b, t, out, n) with a weight per element.
+template <class T>
+void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
+           const detail::anim_nondeduced<T>* t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
+    detail::nlerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::weights<T>{t},
+                            detail::soa_out<T>{out}, n);
+}
+
+/// Pose blending at constant angular speed: out[i] = slerp(a[i], b[i], t) for i < n.
+template <class T>
+void slerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, quat<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
+    detail::slerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::one_weight<T>{t},
+                            detail::aos_out<T>{out}, n);
+}
+
+/// out[i] = slerp(a[i], b[i], t[i]): a weight per element. out must not overlap t.
+template <class T>
+void slerp(const quat<T>* a, const quat<T>* b, const detail::anim_nondeduced<T>* t, quat<T>* out,
+           std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, n, t, n));
+    detail::slerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::weights<T>{t},
+                            detail::aos_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of slerp(a, b, t, out, n).
+template <class T>
+void slerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
+           detail::anim_nondeduced<T> t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
+    detail::slerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::one_weight<T>{t},
+                            detail::soa_out<T>{out}, n);
+}
+
+/// The structure-of-arrays form of slerp(a, b, t, out, n) with a weight per element.
+template <class T>
+void slerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
+           const detail::anim_nondeduced<T>* t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
+    HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
+    detail::slerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::weights<T>{t},
+                            detail::soa_out<T>{out}, n);
+}
+
+// Skinning palettes: bone i's rotation q[i] (any non-zero q: to_mat3 divides by |q|²),
+// translation t[i] and optional scale, as the matrix M = [R S | t] with R = to_mat3(q[i]) and
+// S = diag(scale): column j of R times scale_j, one rounding per entry, so the same bits as
+// to_mat3(q[i]) with each column scaled (and, without scale, as to_mat4(q[i], t[i])). The output
+// must not overlap the inputs.
+
+/// out[i] = to_mat4(q[i], t[i]) for i < n: column-major 4×4 (glm::mat4's and a GLSL mat4's layout).
+template <class T>
+void to_mat4(const quat<T>* q, const vec3<T>* t, mat4<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, n, q, n) && !detail::ranges_overlap(out, n, t, n));
+    detail::palette<detail::palette_scale::none, detail::palette_layout::mat4_columns, T>(q, t, nullptr, nullptr, out, n);
+}
+
+/// As to_mat4(q, t, out, n) with a uniform scale per bone: R * scale[i], then t[i].
+template <class T>
+void to_mat4(const quat<T>* q, const vec3<T>* t, const detail::anim_nondeduced<T>* scale, mat4<T>* out,
+             std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, n, q, n) && !detail::ranges_overlap(out, n, t, n) &&
+                    !detail::ranges_overlap(out, n, scale, n));
+    detail::palette<detail::palette_scale::uniform, detail::palette_layout::mat4_columns, T>(q, t, scale,  nullptr, out, n);
+}
+
+/// As to_mat4(q, t, out, n) with a per-axis scale per bone: R * diag(scale[i]), then t[i].
+template <class T>
+void to_mat4(const quat<T>* q, const vec3<T>* t, const detail::anim_nondeduced<vec3<T>>* scale, mat4<T>* out,
+             std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, n, q, n) && !detail::ranges_overlap(out, n, t, n) &&
+                    !detail::ranges_overlap(out, n, scale, n));
+    detail::palette<detail::palette_scale::per_axis, detail::palette_layout::mat4_columns, T>(q, t, nullptr, scale, out, n);
+}
+
+/// The 3×4 row-major palette a GPU skinning buffer takes (three vec4 rows per bone, as a std140 or
+/// std430 `vec4 rows[3]` or an HLSL float3x4; the constant bottom row 0 0 0 1 left out):
+/// out[12 i + 4 r + c] = M(r, c) of [to_mat3(q[i]) | t[i]], c = 3 the translation. out holds 12 n T.
+template <class T>
+void to_rows3x4(const quat<T>* q, const vec3<T>* t, T* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, 12 * n, q, n) && !detail::ranges_overlap(out, 12 * n, t, n));
+    detail::palette<detail::palette_scale::none, detail::palette_layout::rows3x4, T>(q, t, nullptr, nullptr, out, n);
+}
+
+/// to_rows3x4(q, t, out, n) with a uniform scale per bone: [R * scale[i] | t[i]].
+template <class T>
+void to_rows3x4(const quat<T>* q, const vec3<T>* t, const detail::anim_nondeduced<T>* scale, T* out,
+                std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, 12 * n, q, n) && !detail::ranges_overlap(out, 12 * n, t, n) &&
+                    !detail::ranges_overlap(out, 12 * n, scale, n));
+    detail::palette<detail::palette_scale::uniform, detail::palette_layout::rows3x4, T>(q, t, scale, nullptr, out, n);
+}
+
+/// to_rows3x4(q, t, out, n) with a per-axis scale per bone: [R * diag(scale[i]) | t[i]].
+template <class T>
+void to_rows3x4(const quat<T>* q, const vec3<T>* t, const detail::anim_nondeduced<vec3<T>>* scale, T* out,
+                std::size_t n) noexcept {
+    HAMILTON_ASSERT(!detail::ranges_overlap(out, 12 * n, q, n) && !detail::ranges_overlap(out, 12 * n, t, n) &&
+                    !detail::ranges_overlap(out, 12 * n, scale, n));
+    detail::palette<detail::palette_scale::per_axis, detail::palette_layout::rows3x4, T>(q, t, nullptr, scale, out, n);
+}
+
+/// out[i] = rotate(unit_q[i], in[i]) for i < n in the structure-of-arrays layout: quaternion i is
+/// {q.x[i], q.y[i], q.z[i], q.w[i]}, point i is (in_x[i], in_y[i], in_z[i]). The same bits as the
+/// array-of-structs rotate(unit_q, in, out, n). Each output array may be its input array (in place);
+/// otherwise an output overlaps no input; the arrays of one side are distinct.
+template <class T>
+void rotate(detail::anim_nondeduced<quat_arrays<const T>> unit_q, const T* in_x, const T* in_y, const T* in_z,
+            T* out_x, T* out_y, T* out_z, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::soa_distinct(unit_q, n));
+    const T* const ins[4] = {unit_q.x, unit_q.y, unit_q.z, unit_q.w};
+    const T* const pins[3] = {in_x, in_y, in_z};
+    const T* const outs[3] = {out_x, out_y, out_z};
+    for (int k = 0; k < 3; ++k) {
+        for (const T* a : ins) HAMILTON_ASSERT(!detail::ranges_overlap(outs[k], n, a, n));
+        for (int j = 0; j < 3; ++j)
+            HAMILTON_ASSERT(outs[k] == pins[j] ? j == k : !detail::ranges_overlap(outs[k], n, pins[j], n));
+        for (int j = k + 1; j < 3; ++j) HAMILTON_ASSERT(!detail::ranges_overlap(outs[k], n, outs[j], n));
+    }
+    (void)ins, (void)pins, (void)outs;
+    detail::rotate_pairs_soa<T>(unit_q, in_x, in_y, in_z, out_x, out_y, out_z, n);
+}
+
 }  // namespace hamilton

@@ -32,6 +32,14 @@ constexpr T inf_v = std::numeric_limits<T>::infinity();
 template <class T>
 constexpr T nan_v = std::numeric_limits<T>::quiet_NaN();
 
+/// True where the compiler may contract a * b + c into one fused multiply-add (g++'s default once
+/// the target has FMA), so two loops of the same formula may round differently.
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF) || defined(__ARM_FEATURE_FMA)
+constexpr bool target_may_contract = true;
+#else
+constexpr bool target_may_contract = false;
+#endif
+
 /// Tolerances, stated once per kind of operation, in multiples of epsilon of the result's magnitude.
 /// One rounding per operation is 0.5 ulp; these are a few roundings of a short formula.
 struct ulps {

@@ -1,0 +1,299 @@
+// SPDX-License-Identifier: MIT
+// The animation and skinning batch functions equal their single-element functions bit for bit:
+// normalize, compose (a * b), nlerp and slerp (one weight and a weight per element), the skinning
+// palettes (to_mat4, to_rows3x4, with and without scale) and the pairs rotation in the
+// structure-of-arrays layout. Every size around the block width, one element off any vector
+// alignment, in place, both layouts, and inputs that take the cold paths (zero, NaN, infinite, huge,
+// tiny) in some blocks. Where the target may contract a * b + c into an FMA (g++'s default with
+// -mfma or -march=native) the compiler may fuse differently in the vector loop than in the scalar
+// code, so there "same" means within contraction_ulps of the result's magnitude, as in test_batch.cpp.
+#include "support/support.hpp"
+
+#include <hamilton/batch.hpp>
+#include <hamilton/interpolation.hpp>
+
+#include <cstring>
+#include <limits>
+#include <vector>
+
+using namespace hamilton;
+using namespace hamilton::test;
+
+namespace {
+
+constexpr long double contraction_ulps = 4;
+
+const std::size_t sizes[] = {0, 1, 2, 15, 16, 17, 31, 33, 64, 1000};
+
+template <class T>
+bool same_value(T a, T b, long double mag) {
+    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    bool bits;
+    if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
+        bits = a == b && std::signbit(a) == std::signbit(b);
+    else
+        bits = std::memcmp(&a, &b, sizeof(T)) == 0;
+    if (bits || !target_may_contract) return bits;
+    return std::fabs((long double)a - (long double)b) <= contraction_ulps * mag * (long double)eps<T>;
+}
+template <class T>
+bool same(const quat<T>& a, const quat<T>& b) {
+    const long double mag = std::max((long double)length(b), 1.0L);
+    return same_value(a.x, b.x, mag) && same_value(a.y, b.y, mag) && same_value(a.z, b.z, mag) &&
+           same_value(a.w, b.w, mag);
+}
+
+// Mostly unit quaternions, some far from unit, and one hostile value in some blocks (so those
+// blocks take the cold path while the others stay on the fast one).
+template <class T>
+std::vector<quat<T>> inputs(rng& g, std::size_t n) {
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    const T huge = std::numeric_limits<T>::max() / T(4), tiny = std::numeric_limits<T>::denorm_min();
+    const quat<T> hostile[] = {{0, 0, 0, 0}, {nan, 0, 0, 1}, {inf, 0, 0, 1}, {huge, huge, 0, 0},
+                               {tiny, 0, 0, 0}, {0, 0, -inf, -inf}};
+    std::vector<quat<T>> v(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const unsigned kind = static_cast<unsigned>(g() % 40);
+        if (kind == 0 && i % 48 < 16) v[i] = hostile[g() % 6];  // blocks 0, 3, 6, ... only
+        else if (kind < 8) v[i] = random_general<T>(g, 3);
+        else v[i] = random_unit<T>(g);
+    }
+    return v;
+}
+
+template <class T>
+struct soa {
+    std::vector<T> x, y, z, w;
+    explicit soa(const std::vector<quat<T>>& q) {
+        for (const auto& e : q) {
+            x.push_back(e.x);
+            y.push_back(e.y);
+            z.push_back(e.z);
+            w.push_back(e.w);
+        }
+    }
+    quat_arrays<T> view() { return {x.data(), y.data(), z.data(), w.data()}; }
+    quat<T> operator[](std::size_t i) const { return {x[i], y[i], z[i], w[i]}; }
+};
+
+// Runs `batch` on element 1.. of buffers of n + 1 (one element off alignment), checks element 0
+// untouched and every element i against `want(i)`; then in place (out == first input) and in the
+// structure-of-arrays layout through `batch_soa`.
+template <class T, class Batch, class BatchSoa, class Want>
+void check_unary_like(const std::vector<quat<T>>& a_buf, std::size_t n, Batch batch, BatchSoa batch_soa, Want want) {
+    const quat<T> sentinel{7, 7, 7, 7};
+    std::vector<quat<T>> out_buf(n + 1, sentinel);
+    batch(a_buf.data() + 1, out_buf.data() + 1);
+    CHECK(out_buf[0] == sentinel);
+    bool ok = true;
+    for (std::size_t i = 0; i < n; ++i) ok = ok && same(out_buf[i + 1], want(i));
+    CHECK(ok);
+
+    std::vector<quat<T>> inplace(a_buf);
+    batch(inplace.data() + 1, inplace.data() + 1);
+    ok = true;
+    for (std::size_t i = 0; i < n; ++i) ok = ok && same(inplace[i + 1], want(i));
+    CHECK(ok);
+
+    soa<T> in(a_buf), out(std::vector<quat<T>>(n + 1, sentinel));
+    auto shift = [](quat_arrays<T> v) { return quat_arrays<T>{v.x + 1, v.y + 1, v.z + 1, v.w + 1}; };
+    batch_soa(shift(in.view()), shift(out.view()));
+    CHECK(out[0] == sentinel);
+    ok = true;
+    for (std::size_t i = 0; i < n; ++i) ok = ok && same(out[i + 1], want(i));
+    CHECK(ok);
+    batch_soa(shift(in.view()), shift(in.view()));  // in place
+    ok = true;
+    for (std::size_t i = 0; i < n; ++i) ok = ok && same(in[i + 1], want(i));
+    CHECK(ok);
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("batch normalize equals normalize(q[i]) bitwise, degenerate elements included", "[batch]",
+                   HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(601);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        const std::vector<quat<T>> a = inputs<T>(g, n + 1);
+        check_unary_like<T>(
+            a, n, [n](const quat<T>* in, quat<T>* out) { normalize(in, out, n); },
+            [n](quat_arrays<T> in, quat_arrays<T> out) { normalize(in, out, n); },
+            [&](std::size_t i) { return normalize(a[i + 1]); });
+    }
+}
+
+TEMPLATE_TEST_CASE("batch compose equals a[i] * b[i] bitwise", "[batch]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(602);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        const std::vector<quat<T>> a = inputs<T>(g, n + 1), b = inputs<T>(g, n + 1);
+        soa<T> bs(b);
+        const quat_arrays<const T> bv{bs.x.data() + 1, bs.y.data() + 1, bs.z.data() + 1, bs.w.data() + 1};
+        check_unary_like<T>(
+            a, n, [&](const quat<T>* in, quat<T>* out) { compose(in, b.data() + 1, out, n); },
+            [&](quat_arrays<T> in, quat_arrays<T> out) { compose(in, bv, out, n); },
+            [&](std::size_t i) { return a[i + 1] * b[i + 1]; });
+        // The second factor in place.
+        std::vector<quat<T>> c(b);
+        compose(a.data() + 1, c.data() + 1, c.data() + 1, n);
+        bool ok = true;
+        for (std::size_t i = 0; i < n; ++i) ok = ok && same(c[i + 1], a[i + 1] * b[i + 1]);
+        CHECK(ok);
+    }
+}
+
+TEMPLATE_TEST_CASE("batch nlerp and slerp equal nlerp(a[i], b[i], t) and slerp(a[i], b[i], t) bitwise",
+                   "[batch]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(603);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        // Unit inputs as the contracts ask, plus the hostile ones inputs() mixes in.
+        std::vector<quat<T>> a = inputs<T>(g, n + 1), b = inputs<T>(g, n + 1);
+        for (auto& q : a)
+            if (std::isfinite(length_squared(q)) && length_squared(q) > T(0)) q = normalize(q);
+        for (auto& q : b)
+            if (std::isfinite(length_squared(q)) && length_squared(q) > T(0)) q = normalize(q);
+        std::vector<T> ts(n + 1);
+        for (auto& t : ts) t = uniform<T>(g, T(-0.25), T(1.25));
+        const T t = T(0.3);
+        soa<T> bs(b);
+        const quat_arrays<const T> bv{bs.x.data() + 1, bs.y.data() + 1, bs.z.data() + 1, bs.w.data() + 1};
+        const T* tv = ts.data() + 1;
+        INFO("nlerp, one weight");
+        check_unary_like<T>(
+            a, n, [&](const quat<T>* in, quat<T>* out) { nlerp(in, b.data() + 1, t, out, n); },
+            [&](quat_arrays<T> in, quat_arrays<T> out) { nlerp(in, bv, t, out, n); },
+            [&](std::size_t i) { return nlerp(a[i + 1], b[i + 1], t); });
+        INFO("nlerp, a weight per element");
+        check_unary_like<T>(
+            a, n, [&](const quat<T>* in, quat<T>* out) { nlerp(in, b.data() + 1, tv, out, n); },
+            [&](quat_arrays<T> in, quat_arrays<T> out) { nlerp(in, bv, tv, out, n); },
+            [&](std::size_t i) { return nlerp(a[i + 1], b[i + 1], ts[i + 1]); });
+        INFO("slerp, one weight");
+        check_unary_like<T>(
+            a, n, [&](const quat<T>* in, quat<T>* out) { slerp(in, b.data() + 1, t, out, n); },
+            [&](quat_arrays<T> in, quat_arrays<T> out) { slerp(in, bv, t, out, n); },
+            [&](std::size_t i) { return slerp(a[i + 1], b[i + 1], t); });
+        INFO("slerp, a weight per element");
+        check_unary_like<T>(
+            a, n, [&](const quat<T>* in, quat<T>* out) { slerp(in, b.data() + 1, tv, out, n); },
+            [&](quat_arrays<T> in, quat_arrays<T> out) { slerp(in, bv, tv, out, n); },
+            [&](std::size_t i) { return slerp(a[i + 1], b[i + 1], ts[i + 1]); });
+    }
+}
+
+TEMPLATE_TEST_CASE("skinning palettes equal to_mat4(q[i], t[i]) and to_mat3 with scaled columns bitwise",
+                   "[batch]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(604);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        const std::vector<quat<T>> q = inputs<T>(g, n);
+        std::vector<vec3<T>> t(n), s3(n);
+        std::vector<T> s1(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            t[i] = random_vec3<T>(g, T(50));
+            s3[i] = random_vec3<T>(g, T(2));
+            s1[i] = uniform<T>(g, T(0.1), T(3));
+        }
+        // want(i) = the scaled matrix and translation, from the single-element functions.
+        auto check = [&](const char* what, auto&& batch_m4, auto&& batch_rows, auto&& scale_of) {
+            INFO(what);
+            std::vector<mat4<T>> m4(n + 1);
+            std::vector<T> rows(12 * n + 1, T(7));
+            batch_m4(m4.data());
+            batch_rows(rows.data());
+            CHECK(rows[12 * n] == T(7));  // nothing written past the end
+            bool ok = true;
+            for (std::size_t i = 0; i < n; ++i) {
+                mat3<T> m = to_mat3(q[i]);
+                const vec3<T> s = scale_of(i);
+                for (std::size_t c = 0; c < 3; ++c)
+                    for (std::size_t r = 0; r < 3; ++r) m(r, c) = m(r, c) * (c == 0 ? s.x : c == 1 ? s.y : s.z);
+                const mat4<T> want(m, t[i]);
+                const long double mag = std::max({(long double)s.x, (long double)s.y, (long double)s.z, 1.0L}) *
+                                        std::max((long double)length(t[i]), 1.0L);
+                for (std::size_t r = 0; r < 4; ++r)
+                    for (std::size_t c = 0; c < 4; ++c) {
+                        ok = ok && same_value(m4[i](r, c), want(r, c), mag);
+                        if (r < 3) ok = ok && same_value(rows[12 * i + 4 * r + c], want(r, c), mag);
+                    }
+            }
+            CHECK(ok);
+            CHECK(m4[n] == mat4<T>{});  // nothing written past the end
+        };
+        check(
+            "no scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), out, n); },
+            [&](T* out) { to_rows3x4(q.data(), t.data(), out, n); }, [](std::size_t) { return vec3<T>{1, 1, 1}; });
+        check(
+            "uniform scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s1.data(), out, n); },
+            [&](T* out) { to_rows3x4(q.data(), t.data(), s1.data(), out, n); },
+            [&](std::size_t i) { return vec3<T>{s1[i], s1[i], s1[i]}; });
+        check(
+            "per-axis scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s3.data(), out, n); },
+            [&](T* out) { to_rows3x4(q.data(), t.data(), s3.data(), out, n); }, [&](std::size_t i) { return s3[i]; });
+        // Without scale the palette is exactly to_mat4(q, t).
+        std::vector<mat4<T>> m4(n);
+        to_mat4(q.data(), t.data(), m4.data(), n);
+        bool ok = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            const mat4<T> want = to_mat4(q[i], t[i]);
+            for (std::size_t k = 0; k < 16; ++k)
+                ok = ok && same_value(m4[i].data[k], want.data[k], std::max((long double)length(t[i]), 1.0L));
+        }
+        CHECK(ok);
+    }
+}
+
+TEMPLATE_TEST_CASE("batch rotate of pairs in the structure-of-arrays layout equals rotate(q[i], v[i]) bitwise",
+                   "[batch]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(605);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        std::vector<quat<T>> q(n + 1);
+        for (auto& e : q) e = random_unit<T>(g);
+        soa<T> qs(q);
+        const quat_arrays<const T> qv{qs.x.data() + 1, qs.y.data() + 1, qs.z.data() + 1, qs.w.data() + 1};
+        std::vector<T> x(n + 1), y(n + 1), z(n + 1), ox(n + 1, T(7)), oy(n + 1, T(7)), oz(n + 1, T(7));
+        for (std::size_t i = 0; i <= n; ++i) {
+            const vec3<T> v = random_vec3<T>(g, T(10));
+            x[i] = v.x;
+            y[i] = v.y;
+            z[i] = v.z;
+        }
+        rotate(qv, x.data() + 1, y.data() + 1, z.data() + 1, ox.data() + 1, oy.data() + 1, oz.data() + 1, n);
+        CHECK(ox[0] == T(7));
+        CHECK(oz[0] == T(7));
+        auto check = [&](const std::vector<T>& rx, const std::vector<T>& ry, const std::vector<T>& rz) {
+            bool ok = true;
+            for (std::size_t i = 1; i <= n; ++i) {
+                const vec3<T> want = rotate(q[i], vec3<T>{x[i], y[i], z[i]});
+                const long double mag = length(ref(vec3<T>{x[i], y[i], z[i]}));
+                ok = ok && same_value(rx[i], want.x, mag) && same_value(ry[i], want.y, mag) &&
+                     same_value(rz[i], want.z, mag);
+            }
+            return ok;
+        };
+        CHECK(check(ox, oy, oz));
+        // Against the array-of-structs pairs form.
+        std::vector<vec3<T>> in(n), out(n);
+        for (std::size_t i = 0; i < n; ++i) in[i] = {x[i + 1], y[i + 1], z[i + 1]};
+        rotate(q.data() + 1, in.data(), out.data(), n);
+        bool ok = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            const long double mag = length(ref(in[i]));
+            ok = ok && same_value(out[i].x, ox[i + 1], mag) && same_value(out[i].y, oy[i + 1], mag) &&
+                 same_value(out[i].z, oz[i + 1], mag);
+        }
+        CHECK(ok);
+        // In place.
+        std::vector<T> px(x), py(y), pz(z);
+        rotate(qv, px.data() + 1, py.data() + 1, pz.data() + 1, px.data() + 1, py.data() + 1, pz.data() + 1, n);
+        CHECK(check(px, py, pz));
+    }
+}
