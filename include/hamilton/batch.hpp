@@ -542,7 +542,8 @@ namespace hamilton {
 template <class T>
 void normalize(const quat<T>* in, quat<T>* out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, in, n));
-    detail::normalize_kernel<T>(detail::aos_in<T>{in}, detail::aos_out<T>{out}, n);
+    const T unused(0);
+    detail::run_quat_op<detail::quat_op::normalize, 0>(detail::aos_arrays<T>{in, nullptr, out}, &unused, n);
 }
 
 /// The structure-of-arrays form of normalize(in, out, n).
@@ -550,7 +551,8 @@ template <class T>
 void normalize(detail::anim_nondeduced<quat_arrays<const T>> in, quat_arrays<T> out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::soa_distinct(in, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, in, n));
-    detail::normalize_kernel<T>(detail::soa_in<T>{in}, detail::soa_out<T>{out}, n);
+    const T unused(0);
+    detail::run_quat_op<detail::quat_op::normalize, 0>(detail::soa_arrays<T>{in, in, out}, &unused, n);
 }
 
 /// out[i] = a[i] * b[i] for i < n: the rotation b[i] followed by a[i] (a parent's pose times a
@@ -558,7 +560,8 @@ void normalize(detail::anim_nondeduced<quat_arrays<const T>> in, quat_arrays<T> 
 template <class T>
 void compose(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
-    detail::compose_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::aos_out<T>{out}, n);
+    const T unused(0);
+    detail::run_quat_op<detail::quat_op::compose, 0>(detail::aos_arrays<T>{a, b, out}, &unused, n);
 }
 
 /// The structure-of-arrays form of compose(a, b, out, n).
@@ -567,15 +570,15 @@ void compose(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nonde
              quat_arrays<T> out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
-    detail::compose_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::soa_out<T>{out}, n);
+    const T unused(0);
+    detail::run_quat_op<detail::quat_op::compose, 0>(detail::soa_arrays<T>{a, b, out}, &unused, n);
 }
 
 /// Pose blending: out[i] = nlerp(a[i], b[i], t) for i < n (shortest arc, renormalized).
 template <class T>
 void nlerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, quat<T>* out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
-    detail::nlerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::one_weight<T>{t},
-                            detail::aos_out<T>{out}, n);
+    detail::run_quat_op<detail::quat_op::nlerp, 0>(detail::aos_arrays<T>{a, b, out}, &t, n);
 }
 
 /// Pose blending with a weight per element: out[i] = nlerp(a[i], b[i], t[i]). out must not overlap t.
@@ -584,8 +587,7 @@ void nlerp(const quat<T>* a, const quat<T>* b, const detail::anim_nondeduced<T>*
            std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
     HAMILTON_ASSERT(!detail::ranges_overlap(out, n, t, n));
-    detail::nlerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::weights<T>{t},
-                            detail::aos_out<T>{out}, n);
+    detail::run_quat_op<detail::quat_op::nlerp, 1>(detail::aos_arrays<T>{a, b, out}, t, n);
 }
 
 /// The structure-of-arrays form of nlerp(a, b, t, out, n).
@@ -594,8 +596,7 @@ void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondedu
            detail::anim_nondeduced<T> t, quat_arrays<T> out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
-    detail::nlerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::one_weight<T>{t},
-                            detail::soa_out<T>{out}, n);
+    detail::run_quat_op<detail::quat_op::nlerp, 0>(detail::soa_arrays<T>{a, b, out}, &t, n);
 }
 
 /// The structure-of-arrays form of nlerp(a, b, t, out, n) with a weight per element.
@@ -604,8 +605,7 @@ void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondedu
            const detail::anim_nondeduced<T>* t, quat_arrays<T> out, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
-    detail::nlerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::weights<T>{t},
-                            detail::soa_out<T>{out}, n);
+    detail::run_quat_op<detail::quat_op::nlerp, 1>(detail::soa_arrays<T>{a, b, out}, t, n);
 }
 
 /// Pose blending at constant angular speed: out[i] = slerp(a[i], b[i], t) for i < n.
@@ -712,16 +712,7 @@ template <class T>
 void rotate(detail::anim_nondeduced<quat_arrays<const T>> unit_q, const T* in_x, const T* in_y, const T* in_z,
             T* out_x, T* out_y, T* out_z, std::size_t n) noexcept {
     HAMILTON_ASSERT(detail::soa_distinct(unit_q, n));
-    const T* const ins[4] = {unit_q.x, unit_q.y, unit_q.z, unit_q.w};
-    const T* const pins[3] = {in_x, in_y, in_z};
-    const T* const outs[3] = {out_x, out_y, out_z};
-    for (int k = 0; k < 3; ++k) {
-        for (const T* a : ins) HAMILTON_ASSERT(!detail::ranges_overlap(outs[k], n, a, n));
-        for (int j = 0; j < 3; ++j)
-            HAMILTON_ASSERT(outs[k] == pins[j] ? j == k : !detail::ranges_overlap(outs[k], n, pins[j], n));
-        for (int j = k + 1; j < 3; ++j) HAMILTON_ASSERT(!detail::ranges_overlap(outs[k], n, outs[j], n));
-    }
-    (void)ins, (void)pins, (void)outs;
+    HAMILTON_ASSERT(detail::soa_pairs_aliasing_ok(unit_q, in_x, in_y, in_z, out_x, out_y, out_z, n));
     detail::rotate_pairs_soa<T>(unit_q, in_x, in_y, in_z, out_x, out_y, out_z, n);
 }
 

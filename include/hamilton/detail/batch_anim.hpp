@@ -6,17 +6,18 @@
 // mirrors, so its results are the same bits (where the compiler does not contract a * b + c
 // differently in the two loops). Those functions have a fast path for the common case (|q|² in
 // squares_in_range) and an out-of-line cold path for the rest. The kernels run the fast path
-// branch-free over blocks of batch_block elements into a local buffer, OR together "this element
-// needed the cold path", and then either copy the block out or recompute it element by element with
-// the single-element function. So the hot loop has no branch and no call (it vectorizes at -O2 and
-// at -O3 -march=native), the rare block with a degenerate element gets the documented answer, and,
-// since nothing is written until the block has been read, out == in (in place) needs no second
-// kernel and no __restrict. Included by batch.hpp after its own internals (ranges_overlap,
+// branch-free over chunks of anim_chunk elements with __restrict pointers (what lets the compilers
+// vectorize at -O2 without runtime alias checks), OR together "this element needs the cold path",
+// and the driver recomputes a flagged chunk element by element with the single-element function.
+// In place (out == an input) the driver first copies the input chunk to the stack, so the kernel's
+// pointers never alias. The structure-of-arrays forms gather a chunk into the same stack buffers
+// and run the same kernels. Included by batch.hpp after its own internals (ranges_overlap,
 // rotate_pair) and its quat_arrays view.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "../interpolation.hpp"
 #include "../mat3.hpp"
@@ -30,12 +31,24 @@
 #include <immintrin.h>  // sqrt of a block only (see sqrt_block)
 #endif
 
+// __restrict is honoured on a function's own parameters (and forgotten once it is inlined), so the
+// kernels stay out of line: one call per chunk.
 #if defined(__GNUC__) || defined(__clang__)
 #define HAMILTON_DETAIL_ANIM_NOINLINE __attribute__((noinline))
+#define HAMILTON_DETAIL_ANIM_RESTRICT __restrict
 #elif defined(_MSC_VER)
 #define HAMILTON_DETAIL_ANIM_NOINLINE __declspec(noinline)
+#define HAMILTON_DETAIL_ANIM_RESTRICT __restrict
 #else
 #define HAMILTON_DETAIL_ANIM_NOINLINE
+#define HAMILTON_DETAIL_ANIM_RESTRICT
+#endif
+// g++'s -O2 cost model ("very cheap") refuses any loop that needs a permutation, which every
+// array-of-structs loop of quaternions does; the kernels ask for the full one.
+#if defined(__GNUC__) && !defined(__clang__)
+#define HAMILTON_DETAIL_ANIM_VECTORIZE __attribute__((optimize("vect-cost-model=dynamic")))
+#else
+#define HAMILTON_DETAIL_ANIM_VECTORIZE
 #endif
 // As batch.hpp's pairs kernels: g++ compiles rotate_pair without contraction (see rotate_pair).
 #if defined(__GNUC__) && !defined(__clang__)
@@ -56,7 +69,9 @@ struct anim_identity {
 template <class T>
 using anim_nondeduced = typename anim_identity<T>::type;
 
-inline constexpr std::size_t anim_block = 16;
+// Elements per kernel call: a multiple of 16 (the widest vector of floats), small enough that the
+// stack copies of one chunk stay in L1.
+inline constexpr std::size_t anim_chunk = 64;
 
 // !squares_in_range(n) without a branch (both compares evaluated), so the loop stays vectorizable.
 template <class T>
@@ -65,128 +80,175 @@ constexpr unsigned out_of_range(T n) noexcept {
            static_cast<unsigned>(!(n <= square_range<T>::limit * square_range<T>::limit));
 }
 
-// v[j] = std::sqrt(v[j]) for the anim_block values of v. std::sqrt is a library call that may set
+// v[j] = std::sqrt(v[j]) for j < m, m a multiple of 16. std::sqrt is a library call that may set
 // errno, which keeps g++ and clang 14 from vectorizing it unless the user passes -fno-math-errno;
 // the vector instructions are correctly rounded like it, so the results are the same bits.
 template <class T>
-inline void sqrt_block(T* v) noexcept {
+inline void sqrt_chunk(T* v, std::size_t m) noexcept {
 #if defined(__SSE2__) || defined(_M_X64)
     if constexpr (std::is_same_v<T, float>) {
 #if defined(__AVX__)
-        for (std::size_t k = 0; k < anim_block; k += 8) _mm256_storeu_ps(v + k, _mm256_sqrt_ps(_mm256_loadu_ps(v + k)));
+        for (std::size_t k = 0; k < m; k += 8) _mm256_storeu_ps(v + k, _mm256_sqrt_ps(_mm256_loadu_ps(v + k)));
 #else
-        for (std::size_t k = 0; k < anim_block; k += 4) _mm_storeu_ps(v + k, _mm_sqrt_ps(_mm_loadu_ps(v + k)));
+        for (std::size_t k = 0; k < m; k += 4) _mm_storeu_ps(v + k, _mm_sqrt_ps(_mm_loadu_ps(v + k)));
 #endif
         return;
     } else if constexpr (std::is_same_v<T, double>) {
 #if defined(__AVX__)
-        for (std::size_t k = 0; k < anim_block; k += 4) _mm256_storeu_pd(v + k, _mm256_sqrt_pd(_mm256_loadu_pd(v + k)));
+        for (std::size_t k = 0; k < m; k += 4) _mm256_storeu_pd(v + k, _mm256_sqrt_pd(_mm256_loadu_pd(v + k)));
 #else
-        for (std::size_t k = 0; k < anim_block; k += 2) _mm_storeu_pd(v + k, _mm_sqrt_pd(_mm_loadu_pd(v + k)));
+        for (std::size_t k = 0; k < m; k += 2) _mm_storeu_pd(v + k, _mm_sqrt_pd(_mm_loadu_pd(v + k)));
 #endif
         return;
     }
 #endif
-    for (std::size_t j = 0; j < anim_block; ++j) v[j] = std::sqrt(v[j]);
+    for (std::size_t j = 0; j < m; ++j) v[j] = std::sqrt(v[j]);
 }
 
-// The block driver. Op has K (components of one result), block(i, r) computing elements
-// [i, i + anim_block) into the local structure of arrays r and returning non-zero when one of them
-// needs the cold path, store(i, r, j) writing element i from r[.][j], and cold(i) computing and
-// writing element i with the single-element function. Loops over j with fixed bounds and local
-// outputs are what both compilers vectorize at -O2 (no aliasing to prove), and nothing is stored
-// until the whole block has been read, so an output may be an input.
-template <class T, class Op>
-HAMILTON_DETAIL_ANIM_NOINLINE void map_blocks(const Op op, std::size_t n) noexcept {
-    std::size_t i = 0;
-    for (const std::size_t bulk = n & ~(anim_block - 1); i < bulk; i += anim_block) {
-        T r[Op::K][anim_block];
-        if (op.block(i, r) == 0) {
-            for (std::size_t j = 0; j < anim_block; ++j) op.store(i + j, r, j);
-        } else {
-            for (std::size_t j = 0; j < anim_block; ++j) op.cold(i + j);
-        }
-    }
-    for (; i < n; ++i) op.cold(i);
-}
-
-// r[0..3][j] = normalize(r[0..3][j])'s fast path (q / sqrt(|q|²)); returns the cold-path flags.
 template <class T>
-inline unsigned normalize_block(T (&r)[4][anim_block]) noexcept {
-    T len[anim_block];
-    unsigned bad = 0;
-    for (std::size_t j = 0; j < anim_block; ++j) {
-        len[j] = length_squared(quat<T>{r[0][j], r[1][j], r[2][j], r[3][j]});
-        bad |= out_of_range(len[j]);
+inline quat<T> load(const quat<T>* p, std::size_t i) noexcept {
+    // Component by component: a whole-struct copy is an aggregate load clang's vectorizer refuses.
+    return {p[i].x, p[i].y, p[i].z, p[i].w};
+}
+template <class T>
+inline void store(quat<T>* p, std::size_t i, const quat<T>& q) noexcept {
+    p[i].x = q.x;
+    p[i].y = q.y;
+    p[i].z = q.z;
+    p[i].w = q.w;
+}
+
+// The three quaternion kernels. m is a multiple of 16 and at most anim_chunk; t is read at
+// t[i * TS] (TS = 0: one weight). Each returns non-zero when an element needs the cold path.
+enum class quat_op { normalize, compose, nlerp };
+
+// out[i] = q[i] / sqrt(n[i]), normalize()'s fast path, with n[i] = |q[i]|² given.
+template <class T>
+inline void divide_by_sqrt(const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, T* n, quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT out,
+                           std::size_t m) noexcept {
+    sqrt_chunk(n, m);
+    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
+        const quat<T> e = load(q, i);
+        const T len = n[i];
+        store(out, i, quat<T>{e.x / len, e.y / len, e.z / len, e.w / len});
     }
-    sqrt_block(len);
-    for (std::size_t j = 0; j < anim_block; ++j) {
-        r[0][j] = r[0][j] / len[j];
-        r[1][j] = r[1][j] / len[j];
-        r[2][j] = r[2][j] / len[j];
-        r[3][j] = r[3][j] / len[j];
+}
+
+template <quat_op Op, std::size_t TS, class T>
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kernel(
+    const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT a, const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT b,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT t, quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
+    const std::size_t bulk = m & ~std::size_t(15);
+    unsigned bad = 0;
+    if constexpr (Op == quat_op::compose) {
+        for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
+    } else if constexpr (Op == quat_op::normalize) {
+        T n[anim_chunk];
+        for (std::size_t i = 0; i < bulk; ++i) {
+            n[i] = length_squared(load(a, i));
+            bad |= out_of_range(n[i]);
+        }
+        divide_by_sqrt(a, n, out, m);
+    } else {
+        // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
+        quat<T> blend[anim_chunk];
+        T n[anim_chunk];
+        for (std::size_t i = 0; i < bulk; ++i) {
+            const quat<T> p = load(a, i), q = load(b, i);
+            const T s = t[i * TS];
+            const quat<T> e = (T(1) - s) * p + s * (dot(p, q) < T(0) ? -q : q);
+            store(blend, i, e);
+            n[i] = length_squared(e);
+            bad |= out_of_range(n[i]);
+        }
+        divide_by_sqrt(blend, n, out, m);
     }
     return bad;
 }
 
-template <class T>
-inline void put(T (&r)[4][anim_block], std::size_t j, const quat<T>& q) noexcept {
-    r[0][j] = q.x;
-    r[1][j] = q.y;
-    r[2][j] = q.z;
-    r[3][j] = q.w;
-}
-template <class T>
-inline quat<T> get(const T (&r)[4][anim_block], std::size_t j) noexcept {
-    return {r[0][j], r[1][j], r[2][j], r[3][j]};
+template <quat_op Op, class T>
+quat<T> quat_cold(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    if constexpr (Op == quat_op::compose) {
+        (void)t;
+        return a * b;
+    } else if constexpr (Op == quat_op::normalize) {
+        (void)b, (void)t;
+        return normalize(a);
+    } else {
+        return nlerp(a, b, t);
+    }
 }
 
-template <class T, class In, class Out>
-struct normalize_op {
-    static constexpr std::size_t K = 4;
-    In in;
-    Out out;
-    unsigned block(std::size_t i, T (&r)[4][anim_block]) const noexcept {
-        for (std::size_t j = 0; j < anim_block; ++j) put(r, j, in(i + j));
-        return normalize_block(r);
-    }
-    void store(std::size_t i, const T (&r)[4][anim_block], std::size_t j) const noexcept { out(i, get(r, j)); }
-    void cold(std::size_t i) const noexcept { out(i, normalize(in(i))); }
+// The arrays of one call: AoS (a, b, out pointers) or SoA (quat_arrays views), b unused for normalize.
+template <class T>
+struct aos_arrays {
+    const quat<T>* a;
+    const quat<T>* b;
+    quat<T>* out;
+};
+template <class T>
+struct soa_arrays {
+    quat_arrays<const T> a, b;
+    quat_arrays<T> out;
 };
 
-template <class T, class A, class B, class Out>
-struct compose_op {
-    static constexpr std::size_t K = 4;
-    A a;
-    B b;
-    Out out;
-    unsigned block(std::size_t i, T (&r)[4][anim_block]) const noexcept {
-        for (std::size_t j = 0; j < anim_block; ++j) put(r, j, a(i + j) * b(i + j));
-        return 0;
+template <class T>
+void gather(const quat_arrays<const T>& v, std::size_t i, std::size_t m, quat<T>* dst) noexcept {
+    for (std::size_t j = 0; j < m; ++j) dst[j] = {v.x[i + j], v.y[i + j], v.z[i + j], v.w[i + j]};
+}
+template <class T>
+void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::size_t i) noexcept {
+    for (std::size_t j = 0; j < m; ++j) {
+        v.x[i + j] = src[j].x;
+        v.y[i + j] = src[j].y;
+        v.z[i + j] = src[j].z;
+        v.w[i + j] = src[j].w;
     }
-    void store(std::size_t i, const T (&r)[4][anim_block], std::size_t j) const noexcept { out(i, get(r, j)); }
-    void cold(std::size_t i) const noexcept { out(i, a(i) * b(i)); }
-};
+}
 
-// nlerp(): the blend (1 - t) a + t b' (b' = the sign of b nearest a, as detail::align), normalized.
-template <class T, class A, class B, class W, class Out>
-struct nlerp_op {
-    static constexpr std::size_t K = 4;
-    A a;
-    B b;
-    W t;
-    Out out;
-    unsigned block(std::size_t i, T (&r)[4][anim_block]) const noexcept {
-        for (std::size_t j = 0; j < anim_block; ++j) {
-            const quat<T> p = a(i + j), q = b(i + j);
-            const T s = t(i + j);
-            put(r, j, (T(1) - s) * p + s * (dot(p, q) < T(0) ? -q : q));
+// Elements [0, n) of one quaternion operation, chunk by chunk (the tail and any flagged chunk by the
+// single-element function). t: the weights (TS = 1) or the one weight (TS = 0).
+template <quat_op Op, std::size_t TS, class T, class Arrays>
+void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
+    constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
+    constexpr bool binary = Op != quat_op::normalize;
+    bool alias_a = true, alias_b = true;
+    if constexpr (!soa) {
+        alias_a = arr.out == arr.a;
+        alias_b = binary && arr.out == arr.b;
+    }
+    quat<T> ca[anim_chunk], cb[anim_chunk], co[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const quat<T>* pa;
+        const quat<T>* pb = nullptr;
+        quat<T>* po;
+        if constexpr (soa) {
+            gather(arr.a, i, m, ca);
+            if constexpr (binary) gather(arr.b, i, m, cb);
+            pa = ca;
+            pb = cb;
+            po = co;
+        } else {
+            pa = arr.a + i;
+            if constexpr (binary) pb = arr.b + i;
+            po = arr.out + i;
+            if (alias_a) {
+                std::memcpy(static_cast<void*>(ca), pa, m * sizeof(quat<T>));
+                pa = ca;
+            }
+            if (alias_b) {
+                std::memcpy(static_cast<void*>(cb), pb, m * sizeof(quat<T>));
+                pb = cb;
+            }
         }
-        return normalize_block(r);
+        const T* pt = t + i * TS;
+        std::size_t done = 0;
+        if (quat_kernel<Op, TS>(pa, pb, pt, po, m) == 0) done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) po[j] = quat_cold<Op>(pa[j], binary ? pb[j] : pa[j], pt[j * TS]);
+        if constexpr (soa) scatter(co, m, arr.out, i);
     }
-    void store(std::size_t i, const T (&r)[4][anim_block], std::size_t j) const noexcept { out(i, get(r, j)); }
-    void cold(std::size_t i) const noexcept { out(i, nlerp(a(i), b(i), t(i))); }
-};
+}
 
 // A skinning palette entry: column j of to_mat3(q) times scale_j, translation t, in one of two
 // layouts. The scale is none, uniform (one T) or per axis (a vec3).
@@ -207,105 +269,90 @@ constexpr void scale_columns(mat3<T>& m, const T* uniform, const vec3<T>* axes, 
     }
 }
 
-// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry).
+template <palette_layout L, class T, class Out>
+inline void write_palette(Out* out, std::size_t i, const mat3<T>& m, const vec3<T>& t) noexcept {
+    if constexpr (L == palette_layout::mat4_columns) {
+        T* d = out[i].data;
+        d[0] = m.data[0], d[1] = m.data[1], d[2] = m.data[2], d[3] = T(0);
+        d[4] = m.data[3], d[5] = m.data[4], d[6] = m.data[5], d[7] = T(0);
+        d[8] = m.data[6], d[9] = m.data[7], d[10] = m.data[8], d[11] = T(0);
+        d[12] = t.x, d[13] = t.y, d[14] = t.z, d[15] = T(1);
+    } else {
+        T* d = out + 12 * i;
+        d[0] = m.data[0], d[1] = m.data[3], d[2] = m.data[6], d[3] = t.x;
+        d[4] = m.data[1], d[5] = m.data[4], d[6] = m.data[7], d[7] = t.y;
+        d[8] = m.data[2], d[9] = m.data[5], d[10] = m.data[8], d[11] = t.z;
+    }
+}
+
+// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags.
 template <palette_scale S, palette_layout L, class T, class Out>
-struct palette_op {
-    static constexpr std::size_t K = 12;  // the nine linear entries column-major, then t
-    const quat<T>* q;
-    const vec3<T>* t;
-    const T* uniform;
-    const vec3<T>* axes;
-    Out* out;
-    unsigned block(std::size_t i, T (&r)[12][anim_block]) const noexcept {
-        unsigned bad = 0;
-        for (std::size_t j = 0; j < anim_block; ++j) {
-            const quat<T> e{q[i + j].x, q[i + j].y, q[i + j].z, q[i + j].w};
-            const T n = length_squared(e);  // to_mat3's fast path: rotation_matrix(q, 2 / |q|²)
-            bad |= out_of_range(n);
-            mat3<T> m = rotation_matrix(e, T(2) / n);
-            scale_columns<S>(m, uniform, axes, i + j);
-            for (std::size_t k = 0; k < 9; ++k) r[k][j] = m.data[k];
-            r[9][j] = t[i + j].x;
-            r[10][j] = t[i + j].y;
-            r[11][j] = t[i + j].z;
-        }
-        return bad;
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_kernel(
+    const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT t,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
+    Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
+    unsigned bad = 0;
+    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
+        const quat<T> e = load(q, i);
+        const T n = length_squared(e);  // to_mat3's fast path: rotation_matrix(q, 2 / |q|²)
+        bad |= out_of_range(n);
+        mat3<T> r = rotation_matrix(e, T(2) / n);
+        scale_columns<S>(r, uniform, axes, i);
+        write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
     }
-    void write(std::size_t i, const T (&e)[12]) const noexcept {
-        if constexpr (L == palette_layout::mat4_columns) {
-            T* d = out[i].data;
-            const T v[16] = {e[0], e[1], e[2], T(0), e[3], e[4], e[5], T(0),
-                             e[6], e[7], e[8], T(0), e[9], e[10], e[11], T(1)};
-            for (std::size_t k = 0; k < 16; ++k) d[k] = v[k];
-        } else {
-            T* d = out + 12 * i;
-            const T v[12] = {e[0], e[3], e[6], e[9], e[1], e[4], e[7], e[10], e[2], e[5], e[8], e[11]};
-            for (std::size_t k = 0; k < 12; ++k) d[k] = v[k];
-        }
-    }
-    void store(std::size_t i, const T (&r)[12][anim_block], std::size_t j) const noexcept {
-        T e[12];
-        for (std::size_t k = 0; k < 12; ++k) e[k] = r[k][j];
-        write(i, e);
-    }
-    void cold(std::size_t i) const noexcept {
-        mat3<T> m = to_mat3(q[i]);
-        scale_columns<S>(m, uniform, axes, i);
-        T e[12];
-        for (std::size_t k = 0; k < 9; ++k) e[k] = m.data[k];
-        e[9] = t[i].x;
-        e[10] = t[i].y;
-        e[11] = t[i].z;
-        write(i, e);
-    }
-};
+    return bad;
+}
 
 template <palette_scale S, palette_layout L, class T, class Out>
 void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>* axes, Out* out,
              std::size_t n) noexcept {
-    map_blocks<T>(palette_op<S, L, T, Out>{q, t, uniform, axes, out}, n);
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const T* u = S == palette_scale::uniform ? uniform + i : nullptr;
+        const vec3<T>* ax = S == palette_scale::per_axis ? axes + i : nullptr;
+        Out* o = L == palette_layout::mat4_columns ? out + i : out + 12 * i;
+        std::size_t done = 0;
+        if (palette_kernel<S, L>(q + i, t + i, u, ax, o, m) == 0) done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) {
+            mat3<T> r = to_mat3(q[i + j]);
+            scale_columns<S>(r, u, ax, j);
+            write_palette<L>(o, j, r, t[i + j]);
+        }
+    }
 }
 
-template <class T>
-quat<T> load(const quat_arrays<const T>& a, std::size_t i) noexcept {
-    return {a.x[i], a.y[i], a.z[i], a.w[i]};
+// slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
+// compiler vectorizes without -ffast-math (whose vector versions would change the results).
+template <class T, class A, class B, class W, class Out>
+HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
+                                                std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
 }
-template <class T>
-void store(const quat_arrays<T>& a, std::size_t i, const quat<T>& q) noexcept {
-    a.x[i] = q.x;
-    a.y[i] = q.y;
-    a.z[i] = q.z;
-    a.w[i] = q.w;
-}
-
-// Element access for the two layouts: an array of quat<T>, or a quat_arrays<const T> view.
 template <class T>
 struct aos_in {
     const quat<T>* p;
-    // Component by component: a whole-struct copy is an aggregate load clang's vectorizer refuses.
-    quat<T> operator()(std::size_t i) const noexcept { return {p[i].x, p[i].y, p[i].z, p[i].w}; }
+    quat<T> operator()(std::size_t i) const noexcept { return p[i]; }
 };
 template <class T>
 struct soa_in {
     quat_arrays<const T> a;
-    quat<T> operator()(std::size_t i) const noexcept { return load(a, i); }
+    quat<T> operator()(std::size_t i) const noexcept { return {a.x[i], a.y[i], a.z[i], a.w[i]}; }
 };
 template <class T>
 struct aos_out {
     quat<T>* p;
-    void operator()(std::size_t i, const quat<T>& q) const noexcept {
-        p[i].x = q.x;
-        p[i].y = q.y;
-        p[i].z = q.z;
-        p[i].w = q.w;
-    }
+    void operator()(std::size_t i, const quat<T>& q) const noexcept { p[i] = q; }
 };
 template <class T>
 struct soa_out {
     quat_arrays<T> a;
-    void operator()(std::size_t i, const quat<T>& q) const noexcept { store(a, i, q); }
+    void operator()(std::size_t i, const quat<T>& q) const noexcept {
+        a.x[i] = q.x;
+        a.y[i] = q.y;
+        a.z[i] = q.z;
+        a.w[i] = q.w;
+    }
 };
-// A blend weight: one for every element, or one per element.
 template <class T>
 struct one_weight {
     T t;
@@ -317,52 +364,32 @@ struct weights {
     T operator()(std::size_t i) const noexcept { return t[i]; }
 };
 
-template <class T, class In, class Out>
-void normalize_kernel(const In in, const Out out, std::size_t n) noexcept {
-    map_blocks<T>(normalize_op<T, In, Out>{in, out}, n);
-}
-
-template <class T, class A, class B, class Out>
-void compose_kernel(const A a, const B b, const Out out, std::size_t n) noexcept {
-    map_blocks<T>(compose_op<T, A, B, Out>{a, b, out}, n);
-}
-
-template <class T, class A, class B, class W, class Out>
-void nlerp_kernel(const A a, const B b, const W t, const Out out, std::size_t n) noexcept {
-    map_blocks<T>(nlerp_op<T, A, B, W, Out>{a, b, t, out}, n);
-}
-
-// slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
-// compiler vectorizes without -ffast-math (whose vector versions would change the results).
-template <class T, class A, class B, class W, class Out>
-HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
-                                                std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
-}
-
-// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair per element, into
-// a local block first so that in place needs no second kernel.
+// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair per element.
 template <class T>
-HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa(
-    const quat_arrays<const T> q, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
-    std::size_t n) noexcept {
+HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT qx, const T* HAMILTON_DETAIL_ANIM_RESTRICT qy,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT qz, const T* HAMILTON_DETAIL_ANIM_RESTRICT qw,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT ix, const T* HAMILTON_DETAIL_ANIM_RESTRICT iy,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT iz, T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT oz, std::size_t m) noexcept {
     std::size_t i = 0;
-    for (const std::size_t bulk = n & ~(anim_block - 1); i < bulk; i += anim_block) {
-        T rx[anim_block], ry[anim_block], rz[anim_block];
-        for (std::size_t j = 0; j < anim_block; ++j)
-            rotate_pair(load(q, i + j), ix[i + j], iy[i + j], iz[i + j], rx[j], ry[j], rz[j]);
-        for (std::size_t j = 0; j < anim_block; ++j) {
-            ox[i + j] = rx[j];
-            oy[i + j] = ry[j];
-            oz[i + j] = rz[j];
-        }
-    }
-    for (; i < n; ++i) {
-        T rx, ry, rz;
-        rotate_pair(load(q, i), ix[i], iy[i], iz[i], rx, ry, rz);
-        ox[i] = rx;
-        oy[i] = ry;
-        oz[i] = rz;
+    for (const std::size_t bulk = m & ~std::size_t(15); i < bulk; ++i)
+        rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+    for (; i < m; ++i) rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+}
+
+// In place (an output array is its input array), one chunk at a time from a stack copy of the points.
+template <class T>
+void rotate_pairs_soa(const quat_arrays<const T> q, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
+                      std::size_t n) noexcept {
+    if (ox != ix && oy != iy && oz != iz) return rotate_pairs_soa_kernel(q.x, q.y, q.z, q.w, ix, iy, iz, ox, oy, oz, n);
+    T cx[anim_chunk], cy[anim_chunk], cz[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        std::memcpy(cx, ix + i, m * sizeof(T));
+        std::memcpy(cy, iy + i, m * sizeof(T));
+        std::memcpy(cz, iz + i, m * sizeof(T));
+        rotate_pairs_soa_kernel(q.x + i, q.y + i, q.z + i, q.w + i, cx, cy, cz, ox + i, oy + i, oz + i, m);
     }
 }
 
@@ -385,6 +412,24 @@ bool soa_in_place_or_disjoint(const quat_arrays<const T>& out, const quat_arrays
     for (const T* a : o)
         for (const T* b : p)
             if (ranges_overlap(a, n, b, n)) return false;
+    return true;
+}
+// rotate()'s SoA pairs form: each output array is its own input array or overlaps no input, and
+// the output arrays are disjoint.
+template <class T>
+bool soa_pairs_aliasing_ok(const quat_arrays<const T>& q, const T* ix, const T* iy, const T* iz, const T* ox,
+                           const T* oy, const T* oz, std::size_t n) noexcept {
+    const T* const qs[4] = {q.x, q.y, q.z, q.w};
+    const T* const ins[3] = {ix, iy, iz};
+    const T* const outs[3] = {ox, oy, oz};
+    for (int k = 0; k < 3; ++k) {
+        for (const T* a : qs)
+            if (ranges_overlap(outs[k], n, a, n)) return false;
+        for (int j = 0; j < 3; ++j)
+            if (outs[k] == ins[j] ? j != k : ranges_overlap(outs[k], n, ins[j], n)) return false;
+        for (int j = k + 1; j < 3; ++j)
+            if (ranges_overlap(outs[k], n, outs[j], n)) return false;
+    }
     return true;
 }
 template <class T>
