@@ -77,19 +77,53 @@ constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
             vec3<T>{xy - wz, T(1) - (xx + zz), yz + wx},   // column 1: image of y
             vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
 }
+
+// |d| <= near_unit<T> (a power of two, at most sqrt(ε) / 4) is what "|q|² = 1 + d is unit to
+// rounding" means for the fast paths: then 2 / |q|² = 2 (2 - |q|²) (1 + O(d²)), a relative error
+// below ε / 16, and a column of a rotation matrix of length 1 + O(d) needs no normalizing for
+// from_mat3's bounds.
+template <class T>
+inline constexpr T near_unit = pow2<T>(-((std::numeric_limits<T>::digits + 4) / 2));
+template <class T>
+constexpr bool is_near_unit(T n) noexcept {  // both compares evaluated: no branch; NaN gives false
+    return static_cast<bool>(static_cast<unsigned>(n - T(1) <= near_unit<T>) &
+                             static_cast<unsigned>(n - T(1) >= -near_unit<T>));
+}
+
+// to_mat3 for |q|² = n = 1 + d, |d| <= near_unit: 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
+// division, and the 9 products scaled once, as the 9 sums they form (GLM's count plus 9 scalings).
+template <class T>
+constexpr mat3<T> near_unit_rotation_matrix(const quat<T>& q, T n) noexcept {
+    const T s = T(2) * (T(2) - n);
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return {vec3<T>{T(1) - s * (yy + zz), s * (xy + wz), s * (xz - wy)},
+            vec3<T>{s * (xy - wz), T(1) - s * (xx + zz), s * (yz + wx)},
+            vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};
+}
+
+// to_mat3 for a q with |q|² not near 1: 2 / |q|², with an exact power-of-two rescaling that keeps
+// |q|² in range for every finite q; a zero, infinite or NaN q gives an all-NaN matrix.
+template <class T>
+HAMILTON_DETAIL_COLD constexpr mat3<T> to_mat3_cold(const quat<T>& q_any) noexcept {
+    const T n_any = length_squared(q_any);
+    if (squares_in_range(n_any)) return rotation_matrix(q_any, T(2) / n_any);
+    const quat<T> q = q_any * square_scale(max_abs(q_any));
+    const T n = length_squared(q);
+    return rotation_matrix(q, (n == T(0) || is_inf(n)) ? quiet_nan<T>() : T(2) / n);
+}
 }  // namespace detail
 
 /// The rotation matrix of p -> q p q^-1, column-major, so to_mat3(q) * v == rotate(q, v).
 /// Built with 2 / |q|², so any non-zero finite q (drift, or any magnitude) gives the rotation of
 /// q / |q|; a zero, infinite or NaN quaternion gives an all-NaN matrix.
 template <class T>
-constexpr mat3<T> to_mat3(const quat<T>& q_any) noexcept {
-    const T n_any = length_squared(q_any);
-    if (detail::squares_in_range(n_any)) return detail::rotation_matrix(q_any, T(2) / n_any);  // common case
-    // An exact power-of-two rescaling keeps |q|² in range for every finite q.
-    const quat<T> q = q_any * detail::square_scale(detail::max_abs(q_any));
+constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
+    // The common case, |q|² = 1 + d with |d| <= near_unit: no division (see near_unit_rotation_matrix).
     const T n = length_squared(q);
-    return detail::rotation_matrix(q, (n == T(0) || detail::is_inf(n)) ? detail::quiet_nan<T>() : T(2) / n);
+    if (detail::is_near_unit(n)) return detail::near_unit_rotation_matrix(q, n);
+    return detail::to_mat3_cold(q);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
@@ -135,22 +169,22 @@ namespace detail {
 // (t, sums) normalized: one sqrt and the normalize's divisions, no separate sqrt(t) and 1 / (4c).
 // Returns a unit quaternion with w >= 0.
 template <class T>
-quat<T> shepperd(const mat3<T>& m) noexcept {
+inline quat<T> shepperd(const mat3<T>& m) noexcept {
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T tw = T(1) + m00 + m11 + m22;
     const T tx = T(1) + m00 - m11 - m22;
     const T ty = T(1) - m00 + m11 - m22;
     const T tz = T(1) - m00 - m11 + m22;
-    quat<T> q;
-    if (tw >= tx && tw >= ty && tw >= tz)
-        q = {m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1), tw};
-    else if (tx >= ty && tx >= tz)
-        q = {tx, m(0, 1) + m(1, 0), m(0, 2) + m(2, 0), m(2, 1) - m(1, 2)};
-    else if (ty >= tz)
-        q = {m(0, 1) + m(1, 0), ty, m(1, 2) + m(2, 1), m(0, 2) - m(2, 0)};
-    else
-        q = {m(0, 2) + m(2, 0), m(1, 2) + m(2, 1), tz, m(1, 0) - m(0, 1)};
-    q = normalize(q);
+    const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
+    const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
+    // The largest of tw, tx, ty, tz (the first on ties), chosen by selects, not branches: which one
+    // wins varies from matrix to matrix, and a mispredicted branch costs more than the four candidates.
+    const bool pw = (tw >= tx) & (tw >= ty) & (tw >= tz);
+    const bool px = !pw & (tx >= ty) & (tx >= tz);
+    const bool py = !pw & !px & (ty >= tz);
+    const quat<T> c{pw ? d21 : px ? tx : py ? s01 : s02, pw ? d02 : px ? s01 : py ? ty : s12,
+                    pw ? d10 : px ? s02 : py ? s12 : tz, pw ? tw : px ? d21 : py ? d02 : d10};
+    const quat<T> q = normalize(c);
     return q.w < T(0) ? -q : q;
 }
 
@@ -165,26 +199,41 @@ std::optional<quat<T>> try_from_mat3_guarded(const mat3<T>& m) noexcept {
     if (!(determinant(n) > T(0))) return std::nullopt;  // also catches a zero column
     return shepperd(n);
 }
+
+// try_from_mat3 for any other m: each column normalized first (scaled model matrices, drift), with
+// the range guard of try_from_mat3_guarded for zero, non-finite or extreme columns.
+template <class T>
+HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& m) noexcept {
+    const vec3<T> a0 = m.column(0), a1 = m.column(1), a2 = m.column(2);
+    const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
+    if (squares_in_range(n0) && squares_in_range(n1) && squares_in_range(n2)) {
+        const mat3<T> u{a0 / std::sqrt(n0), a1 / std::sqrt(n1), a2 / std::sqrt(n2)};
+        if (!(determinant(u) > T(0))) return std::nullopt;
+        return shepperd(u);
+    }
+    return try_from_mat3_guarded(m);
+}
 }  // namespace detail
 
 /// The unit quaternion (w >= 0) of the rotation matrix m, or nothing when m is not a rotation:
 /// det(m) <= 0 (a reflection or a singular matrix), a zero column, or a non-finite entry.
-/// Each column is normalized first, so the linear part of a model matrix with positive scale,
+/// Unless every |column|² is within sqrt(ε) / 4 of 1 (a rotation matrix to rounding), each column
+/// is normalized first, so the linear part of a model matrix with positive scale,
 /// m = R * diag(sx, sy, sz), gives R's rotation; a slightly non-orthonormal m (drift) gives a unit
 /// quaternion within O(drift) of the right rotation. Shepperd's largest-component method: accurate
 /// at every angle, half turns included.
 template <class T>
 inline std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
-    // The common case: each column's |c|² in range, so every entry is finite, no column is zero, and
-    // c / |c| needs no rescaling: the same arithmetic as the guarded path, without its checks.
-    const vec3<T> a0 = m.column(0), a1 = m.column(1), a2 = m.column(2);
-    const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
-    if (detail::squares_in_range(n0) && detail::squares_in_range(n1) && detail::squares_in_range(n2)) {
-        const mat3<T> u{a0 / std::sqrt(n0), a1 / std::sqrt(n1), a2 / std::sqrt(n2)};
-        if (!(determinant(u) > T(0))) return std::nullopt;
-        return detail::shepperd(u);
+    // The common case, a rotation matrix to rounding: every |column|² = 1 + d with |d| <= near_unit
+    // (so every entry is finite). Shepperd's final normalization removes any common scale, and the
+    // rest of d moves the result by O(d): a few ε for a rotation rounded to T (within the accuracy
+    // bounds), O(drift) for drift, as documented. The reflection and singularity check stays.
+    const T n0 = length_squared(m.column(0)), n1 = length_squared(m.column(1)), n2 = length_squared(m.column(2));
+    if (detail::is_near_unit(n0) & detail::is_near_unit(n1) & detail::is_near_unit(n2)) {
+        if (!(determinant(m) > T(0))) return std::nullopt;
+        return detail::shepperd(m);
     }
-    return detail::try_from_mat3_guarded(m);
+    return detail::try_from_mat3_scaled(m);
 }
 
 /// try_from_mat3(m), or a NaN quaternion where that gives nothing (a reflection, a singular or a

@@ -294,9 +294,9 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     unsigned bad = 0;
     for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
         const quat<T> e = load(q, i);
-        const T n = length_squared(e);  // to_mat3's fast path: rotation_matrix(q, 2 / |q|²)
-        bad |= out_of_range(n);
-        mat3<T> r = rotation_matrix(e, T(2) / n);
+        const T n = length_squared(e);  // to_mat3's fast path
+        bad |= static_cast<unsigned>(!is_near_unit(n));
+        mat3<T> r = near_unit_rotation_matrix(e, n);
         scale_columns<S>(r, uniform, axes, i);
         write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
     }

@@ -86,3 +86,13 @@ constexpr bool squares_in_range(T n) noexcept {
 #if defined(__FAST_MATH__) && !defined(HAMILTON_ALLOW_FAST_MATH)
 #error "hamilton: -ffast-math removes the NaN/infinity handling and small-angle branches this library documents; define HAMILTON_ALLOW_FAST_MATH to build anyway (see README, 'Fast math')."
 #endif
+
+// The out-of-line cold paths of the inline fast paths (degenerate or far-from-unit input): kept out
+// of the caller so the common case stays small enough to inline and to vectorize around.
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_COLD __attribute__((noinline, cold))
+#elif defined(_MSC_VER)
+#define HAMILTON_DETAIL_COLD __declspec(noinline)
+#else
+#define HAMILTON_DETAIL_COLD
+#endif
