@@ -67,17 +67,6 @@ constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& point, cons
 }
 
 namespace detail {
-// The rotation matrix of q with s = 2 / |q|² given (NaN s gives an all-NaN matrix).
-template <class T>
-constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
-    const T xx = q.x * q.x * s, yy = q.y * q.y * s, zz = q.z * q.z * s;
-    const T xy = q.x * q.y * s, xz = q.x * q.z * s, yz = q.y * q.z * s;
-    const T wx = q.w * q.x * s, wy = q.w * q.y * s, wz = q.w * q.z * s;
-    return {vec3<T>{T(1) - (yy + zz), xy + wz, xz - wy},   // column 0: image of x
-            vec3<T>{xy - wz, T(1) - (xx + zz), yz + wx},   // column 1: image of y
-            vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
-}
-
 // |d| <= near_unit<T> (a power of two, at most sqrt(ε) / 4) is what "|q|² = 1 + d is unit to
 // rounding" means for the fast paths: then 2 / |q|² = 2 (2 - |q|²) (1 + O(d²)), a relative error
 // below ε / 16, and a column of a rotation matrix of length 1 + O(d) needs no normalizing for
@@ -90,28 +79,39 @@ constexpr bool is_near_unit(T n) noexcept {  // both compares evaluated: no bran
                              static_cast<unsigned>(n - T(1) >= -near_unit<T>));
 }
 
-// to_mat3 for |q|² = n = 1 + d, |d| <= near_unit: 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
-// division, and the 9 products scaled once, as the 9 sums they form (GLM's count plus 9 scalings).
+// The rotation matrix of q with s = 2 / |q|² given: the 9 products scaled once, as the 9 sums they
+// form (GLM's count plus 9 scalings). NaN s gives an all-NaN matrix.
 template <class T>
-constexpr mat3<T> near_unit_rotation_matrix(const quat<T>& q, T n) noexcept {
-    const T s = T(2) * (T(2) - n);
+constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
     const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
     const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
     const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-    return {vec3<T>{T(1) - s * (yy + zz), s * (xy + wz), s * (xz - wy)},
-            vec3<T>{s * (xy - wz), T(1) - s * (xx + zz), s * (yz + wx)},
-            vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};
+    return {vec3<T>{T(1) - s * (yy + zz), s * (xy + wz), s * (xz - wy)},   // column 0: image of x
+            vec3<T>{s * (xy - wz), T(1) - s * (xx + zz), s * (yz + wx)},   // column 1: image of y
+            vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};  // column 2: image of z
 }
 
-// to_mat3 for a q with |q|² not near 1: 2 / |q|², with an exact power-of-two rescaling that keeps
-// |q|² in range for every finite q; a zero, infinite or NaN q gives an all-NaN matrix.
+// For |q|² = n = 1 + d with |d| <= near_unit: s = 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
+// division.
 template <class T>
-HAMILTON_DETAIL_COLD constexpr mat3<T> to_mat3_cold(const quat<T>& q_any) noexcept {
-    const T n_any = length_squared(q_any);
-    if (squares_in_range(n_any)) return rotation_matrix(q_any, T(2) / n_any);
-    const quat<T> q = q_any * square_scale(max_abs(q_any));
+constexpr T near_unit_two_over(T n) noexcept {
+    return T(2) * (T(2) - n);
+}
+
+// to_mat3's scale for a q with |q|² not near 1: an exact power-of-two factor k that keeps |k q|² in
+// range for every finite q, and s = 2 / |k q|² (NaN for a zero, infinite or NaN q). Two T, so both
+// come back in registers and the matrix is built once, in the caller.
+template <class T>
+struct rotation_scale {
+    T k, s;
+};
+template <class T>
+HAMILTON_DETAIL_COLD constexpr rotation_scale<T> to_mat3_scale(const quat<T>& q) noexcept {
     const T n = length_squared(q);
-    return rotation_matrix(q, (n == T(0) || is_inf(n)) ? quiet_nan<T>() : T(2) / n);
+    if (squares_in_range(n)) return {T(1), T(2) / n};
+    const T k = square_scale(max_abs(q));
+    const T nk = length_squared(q * k);
+    return {k, (nk == T(0) || is_inf(nk)) ? quiet_nan<T>() : T(2) / nk};
 }
 }  // namespace detail
 
@@ -119,16 +119,18 @@ HAMILTON_DETAIL_COLD constexpr mat3<T> to_mat3_cold(const quat<T>& q_any) noexce
 /// Built with 2 / |q|², so any non-zero finite q (drift, or any magnitude) gives the rotation of
 /// q / |q|; a zero, infinite or NaN quaternion gives an all-NaN matrix.
 template <class T>
-constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
-    // The common case, |q|² = 1 + d with |d| <= near_unit: no division (see near_unit_rotation_matrix).
+HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
+    // The common case, |q|² within near_unit of 1: no division. Otherwise the scale comes from out
+    // of line (one call, two T in registers), and the same 9-sum formula builds the matrix.
     const T n = length_squared(q);
-    if (detail::is_near_unit(n)) return detail::near_unit_rotation_matrix(q, n);
-    return detail::to_mat3_cold(q);
+    if (detail::is_near_unit(n)) return detail::scaled_rotation_matrix(q, detail::near_unit_two_over(n));
+    const detail::rotation_scale<T> r = detail::to_mat3_scale(q);
+    return detail::scaled_rotation_matrix(q * r.k, r.s);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
 template <class T>
-constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
     return mat4<T>(to_mat3(q), translation);
 }
 
@@ -169,7 +171,7 @@ namespace detail {
 // (t, sums) normalized: one sqrt and the normalize's divisions, no separate sqrt(t) and 1 / (4c).
 // Returns a unit quaternion with w >= 0.
 template <class T>
-inline quat<T> shepperd(const mat3<T>& m) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T tw = T(1) + m00 + m11 + m22;
     const T tx = T(1) + m00 - m11 - m22;
@@ -223,7 +225,7 @@ HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& 
 /// quaternion within O(drift) of the right rotation. Shepperd's largest-component method: accurate
 /// at every angle, half turns included.
 template <class T>
-inline std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
+HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
     // The common case, a rotation matrix to rounding: every |column|² = 1 + d with |d| <= near_unit
     // (so every entry is finite). Shepperd's final normalization removes any common scale, and the
     // rest of d moves the result by O(d): a few ε for a rotation rounded to T (within the accuracy
@@ -239,7 +241,7 @@ inline std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
 /// try_from_mat3(m), or a NaN quaternion where that gives nothing (a reflection, a singular or a
 /// non-finite m): a reflection is reported, never silently turned into a rotation.
 template <class T>
-inline quat<T> from_mat3(const mat3<T>& m) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> from_mat3(const mat3<T>& m) noexcept {
     const std::optional<quat<T>> q = try_from_mat3(m);
     return q ? *q : detail::nan_quat<T>();
 }

@@ -296,7 +296,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
         const quat<T> e = load(q, i);
         const T n = length_squared(e);  // to_mat3's fast path
         bad |= static_cast<unsigned>(!is_near_unit(n));
-        mat3<T> r = near_unit_rotation_matrix(e, n);
+        mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
         scale_columns<S>(r, uniform, axes, i);
         write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
     }

@@ -96,3 +96,10 @@ constexpr bool squares_in_range(T n) noexcept {
 #else
 #define HAMILTON_DETAIL_COLD
 #endif
+// The fast paths themselves: inlined into the caller's loop even where the compiler's heuristics
+// would not (clang -O2 kept to_mat3 out of line: a call and a 36-byte copy through the stack per matrix).
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_INLINE __attribute__((always_inline)) inline
+#else
+#define HAMILTON_DETAIL_INLINE inline
+#endif
