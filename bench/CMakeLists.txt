@@ -111,6 +111,17 @@ if(HAMILTON_BENCH_CLANG)
   endforeach()
 endif()
 
+# No benchmark starts before every benchmark executable is built (a compile running next to a
+# benchmark would share its cores).
+list(GET _runs 0 _first_run)
+foreach(_b IN LISTS _bench_builds)
+  string(MAKE_C_IDENTIFIER ${_b} _id)
+  add_dependencies(${_first_run} bench_rotate_${_id})
+endforeach()
+if(HAMILTON_BENCH_CLANG)
+  add_dependencies(${_first_run} hamilton_bench_clang)
+endif()
+
 find_program(HAMILTON_GNUPLOT gnuplot)
 if(HAMILTON_GNUPLOT)
   add_custom_target(run_bench_plot

@@ -181,9 +181,10 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
     // The largest of tw, tx, ty, tz (the first on ties), chosen by selects, not branches: which one
     // wins varies from matrix to matrix, and a mispredicted branch costs more than the four candidates.
-    const bool pw = (tw >= tx) & (tw >= ty) & (tw >= tz);
-    const bool px = !pw & (tx >= ty) & (tx >= tz);
-    const bool py = !pw & !px & (ty >= tz);
+    const auto ge = [](T a, T b) { return static_cast<unsigned>(a >= b); };  // 0 or 1, no short circuit
+    const bool pw = (ge(tw, tx) & ge(tw, ty) & ge(tw, tz)) != 0;
+    const bool px = (static_cast<unsigned>(!pw) & ge(tx, ty) & ge(tx, tz)) != 0;
+    const bool py = (static_cast<unsigned>(!pw) & static_cast<unsigned>(!px) & ge(ty, tz)) != 0;
     const quat<T> c{pw ? d21 : px ? tx : py ? s01 : s02, pw ? d02 : px ? s01 : py ? ty : s12,
                     pw ? d10 : px ? s02 : py ? s12 : tz, pw ? tw : px ? d21 : py ? d02 : d10};
     const quat<T> q = normalize(c);
@@ -231,7 +232,8 @@ HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) no
     // rest of d moves the result by O(d): a few ε for a rotation rounded to T (within the accuracy
     // bounds), O(drift) for drift, as documented. The reflection and singularity check stays.
     const T n0 = length_squared(m.column(0)), n1 = length_squared(m.column(1)), n2 = length_squared(m.column(2));
-    if (detail::is_near_unit(n0) & detail::is_near_unit(n1) & detail::is_near_unit(n2)) {
+    if (static_cast<unsigned>(detail::is_near_unit(n0)) & static_cast<unsigned>(detail::is_near_unit(n1)) &
+        static_cast<unsigned>(detail::is_near_unit(n2))) {
         if (!(determinant(m) > T(0))) return std::nullopt;
         return detail::shepperd(m);
     }
