@@ -15,7 +15,7 @@ using namespace hamilton;
 
 namespace {
 
-constexpr double deg = 3.14159265358979323846 / 180;
+constexpr double deg = radians(1.0);
 constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr int keys = 5, segments = keys - 1;  // the last key equals the first: a seamless loop
 constexpr double seconds_per_segment = 2;
@@ -47,7 +47,7 @@ struct path {
     vec3d velocity(double s, bool use_squad) const {
         const double h = 1e-5;
         const quatd d = at(s + h, use_squad) * conjugate(at(s - h, use_squad));
-        return vector(log(d.w < 0 ? -d : d)) * (2 / (2 * h) / deg);
+        return vector_part(log(d.w < 0 ? -d : d)) * (2 / (2 * h) / deg);
     }
     double speed(double s, bool use_squad) const { return length(velocity(s, use_squad)); }
 };

@@ -151,12 +151,15 @@ TEMPLATE_TEST_CASE("batch nlerp and slerp equal nlerp(a[i], b[i], t) and slerp(a
     rng g(603);
     for (std::size_t n : sizes) {
         INFO("n = " << n);
-        // Unit inputs as the contracts ask, plus the hostile ones inputs() mixes in.
+        // Unit inputs as the contracts ask (asserted), and NaN (which passes the check and must come
+        // out as the single-element functions give it) where inputs() put a hostile value.
         std::vector<quat<T>> a = inputs<T>(g, n + 1), b = inputs<T>(g, n + 1);
-        for (auto& q : a)
-            if (std::isfinite(length_squared(q)) && length_squared(q) > T(0)) q = normalize(q);
-        for (auto& q : b)
-            if (std::isfinite(length_squared(q)) && length_squared(q) > T(0)) q = normalize(q);
+        const quat<T> nan_q{nan_v<T>, nan_v<T>, nan_v<T>, nan_v<T>};
+        for (auto* v : {&a, &b})
+            for (auto& q : *v) {
+                const T l = length_squared(q);
+                q = std::isfinite(l) && l >= T(1e-4) && l <= T(1e4) ? normalize(q) : nan_q;
+            }
         std::vector<T> ts(n + 1);
         for (auto& t : ts) t = uniform<T>(g, T(-0.25), T(1.25));
         const T t = T(0.3);

@@ -7,81 +7,9 @@
 #include <limits>
 
 #include "quat.hpp"
+#include "detail/functions_impl.hpp"
 
 namespace hamilton {
-
-namespace detail {
-
-// sin(θ)/θ. Below θ = 2^(-digits/4) the next Taylor term θ⁴/120 is under ε/120, so the form
-// 1 - θ²/6 is exact to rounding, and it avoids 0/0 at θ = 0. (A compile-time constant: no
-// function-local static, so no guard on the hot path.)
-template <class T>
-inline constexpr T sinc_cut = pow2<T>(-std::numeric_limits<T>::digits / 4);
-template <class T>
-T sinc(T theta) noexcept {
-    if (abs(theta) < sinc_cut<T>) return T(1) - theta * theta / T(6);
-    return std::sin(theta) / theta;
-}
-
-// v * s, where a zero component stays exactly zero even if s is infinite (so exp(1000) is inf + 0i,
-// not inf + NaN i).
-template <class T>
-vec3<T> scale_keep_zero(const vec3<T>& v, T s) noexcept {
-    auto f = [s](T c) { return c == T(0) ? c : c * s; };
-    return {f(v.x), f(v.y), f(v.z)};
-}
-
-template <class T>
-inline constexpr T ln2 = static_cast<T>(0.693147180559945309417232121458176568L);
-
-// |q| = 2^e |u| with u = 2^-e q, an exact rescaling and |u| in [1, 4). Where |q| lies outside the
-// safe square range it is not usable as a T in ln|q| or |q|^t: rounded into the denormals it has
-// lost digits (|dmin (1 + i)| rounds to dmin), or it overflows (|max (1 + i)|). Finite, nonzero q.
-template <class T>
-struct split_length {
-    int e;
-    T u;
-};
-template <class T>
-split_length<T> split(const quat<T>& q) noexcept {
-    const int e = std::ilogb(max_abs(q));
-    const quat<T> u{std::ldexp(q.x, -e), std::ldexp(q.y, -e), std::ldexp(q.z, -e), std::ldexp(q.w, -e)};
-    return {e, std::sqrt(length_squared(u))};
-}
-template <class T>
-bool length_in_range(const quat<T>& q) noexcept {
-    const T m = max_abs(q);
-    return !(m > square_range<T>::limit || m < T(1) / square_range<T>::limit) || m == T(0) || is_inf(m);
-}
-
-// ln |q|. Near |q| = 1, ln |q| = ½ log1p(|q|² - 1) with |q|² - 1 = (w - 1)(w + 1) + |v|²: the
-// subtraction w - 1 is exact there, so a unit quaternion's log has a real part of order ε θ², not ε.
-// Outside the safe range, ln |q| = ln |u| + e ln 2 (split above).
-template <class T>
-T log_length(const quat<T>& q) noexcept {
-    if (!length_in_range(q)) {
-        const split_length<T> s = split(q);
-        return std::log(s.u) + static_cast<T>(s.e) * ln2<T>;
-    }
-    const T n = length_squared(q);
-    if (n > T(0.5) && n < T(2)) {
-        const T d = (q.w - T(1)) * (q.w + T(1)) + (q.x * q.x + q.y * q.y + q.z * q.z);
-        return T(0.5) * std::log1p(d);
-    }
-    return std::log(length(q));
-}
-
-// |q|^t. Outside the safe range |q|^t = |u|^t 2^(e t) (split above), with e t split exactly by fma
-// into et + err, so no rounding of e t is exponentiated: 2^err = 1 + err ln 2 to rounding.
-template <class T>
-T length_pow(const quat<T>& q, T t) noexcept {
-    if (length_in_range(q)) return std::pow(length(q), t);
-    const split_length<T> s = split(q);
-    const T e = static_cast<T>(s.e), et = e * t, err = std::fma(e, t, -et);
-    return std::pow(s.u, t) * std::exp2(et) * (T(1) + err * ln2<T>);
-}
-
-}  // namespace detail
 
 /// e^q = e^w (cos θ + v̂ sin θ) for any quaternion (section 12). For a pure q = (θ/2) û this is the
 /// rotation by θ about the unit axis û; exp(0) = 1. Overflows only where e^w does; exp(-inf) = 0,
@@ -89,7 +17,7 @@ T length_pow(const quat<T>& q, T t) noexcept {
 template <class T>
 quat<T> exp(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     // v̂ sin θ, formed so that no intermediate overflows or underflows.
     const vec3<T> s = theta < T(1) ? v * detail::sinc(theta) : (v / theta) * std::sin(theta);
@@ -110,7 +38,7 @@ quat<T> log(const quat<T>& q) noexcept {
         r.w += std::log(T(2));
         return r;
     }
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     const T re = detail::log_length(q);
     if (theta == T(0)) return {q.w < T(0) ? detail::pi<T> : T(0), T(0), T(0), re};
@@ -134,10 +62,10 @@ quat<T> pow(const quat<T>& q, S exponent) noexcept {
         // |q| or |v| could overflow (finite q near the top of the range): q^t = (q / 2)^t 2^t.
         const quat<T> h = pow(q * T(0.5), t);
         const T f = std::pow(T(2), t);
-        return {detail::scale_keep_zero(vector(h), f), h.w * f};
+        return {detail::scale_keep_zero(vector_part(h), f), h.w * f};
     }
     if (detail::max_abs(q) == T(0)) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T theta = length(v);
     // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding
     // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
@@ -160,7 +88,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
     if (detail::is_inf(m)) {
         const quat<T> s = sqrt(normalize(q));
         const T inf = std::numeric_limits<T>::infinity();
-        return {detail::scale_keep_zero(vector(s), inf), s.w == T(0) ? T(0) : inf};
+        return {detail::scale_keep_zero(vector_part(s), inf), s.w == T(0) ? T(0) : inf};
     }
     if (m > detail::square_range<T>::limit || m < T(1) / detail::square_range<T>::limit) {
         // sqrt(4^-k q) 2^k: an exact rescaling that keeps tiny (denormal) and huge q accurate.
@@ -169,7 +97,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
                                        std::ldexp(q.z, -2 * k), std::ldexp(q.w, -2 * k)});
         return {std::ldexp(s.x, k), std::ldexp(s.y, k), std::ldexp(s.z, k), std::ldexp(s.w, k)};
     }
-    const vec3<T> v = vector(q);
+    const vec3<T> v = vector_part(q);
     const T r = length(q);
     if (q.w >= T(0)) {
         // No cancellation in r + w: a = sqrt((r + w) / 2), and the vector part v / (2a).

@@ -17,8 +17,10 @@
 #include <optional>
 #include <type_traits>
 
-#include "detail/config.hpp"
+#include "detail/fp.hpp"
+#include "detail/traits.hpp"
 #include "vec3.hpp"
+#include "detail/quat_impl.hpp"
 
 namespace hamilton {
 
@@ -40,8 +42,10 @@ struct quat {
     constexpr explicit quat(const quat<U>& q) noexcept
         : x(static_cast<T>(q.x)), y(static_cast<T>(q.y)), z(static_cast<T>(q.z)), w(static_cast<T>(q.w)) {}
 
-    /// The real number r as a quaternion.
-    static constexpr quat real(T r) noexcept { return {0, 0, 0, r}; }
+    /// The real number r as a quaternion (a builder, called as quatf::real(2); the real part of a
+    /// quaternion is the free function real_part(q)).
+    template <class S, detail::if_arithmetic<S> = 0>
+    static constexpr quat real(S r) noexcept { return {0, 0, 0, static_cast<T>(r)}; }
     /// The pure quaternion v.x i + v.y j + v.z k.
     static constexpr quat pure(const vec3<T>& v) noexcept { return {v, 0}; }
 
@@ -49,8 +53,10 @@ struct quat {
     constexpr quat& operator-=(const quat& b) noexcept { return *this = *this - b; }
     constexpr quat& operator*=(const quat& b) noexcept { return *this = *this * b; }
     constexpr quat& operator/=(const quat& b) noexcept { return *this = *this / b; }
-    constexpr quat& operator*=(T s) noexcept { return *this = *this * s; }
-    constexpr quat& operator/=(T s) noexcept { return *this = *this / s; }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr quat& operator*=(S s) noexcept { return *this = *this * static_cast<T>(s); }
+    template <class S, detail::if_arithmetic<S> = 0>
+    constexpr quat& operator/=(S s) noexcept { return *this = *this / static_cast<T>(s); }
 
     friend constexpr quat operator+(const quat& a, const quat& b) noexcept {
         return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w};
@@ -88,10 +94,6 @@ using quatl = quat<long double>;
 
 // Scalars of any arithmetic type mix with quaternions on either side of + - * /, so the document's
 // expressions compile as written: 1 - 1_i + 2_j. The scalar is converted to T.
-namespace detail {
-template <class S>
-using if_scalar = std::enable_if_t<std::is_arithmetic_v<S>, int>;
-}
 template <class T, class S, detail::if_scalar<S> = 0>
 constexpr quat<T> operator+(const quat<T>& q, S s) noexcept { return {q.x, q.y, q.z, q.w + static_cast<T>(s)}; }
 template <class T, class S, detail::if_scalar<S> = 0>
@@ -112,10 +114,10 @@ constexpr quat<T> operator/(S s, const quat<T>& q) noexcept { return quat<T>::re
 
 /// The real part w (the document's a).
 template <class T>
-constexpr T real(const quat<T>& q) noexcept { return q.w; }
+constexpr T real_part(const quat<T>& q) noexcept { return q.w; }
 /// The vector part (x, y, z) (the document's b, c, d).
 template <class T>
-constexpr vec3<T> vector(const quat<T>& q) noexcept { return {q.x, q.y, q.z}; }
+constexpr vec3<T> vector_part(const quat<T>& q) noexcept { return {q.x, q.y, q.z}; }
 
 /// The 4-D dot product p.w q.w + p.x q.x + p.y q.y + p.z q.z (cosine of half the angle between
 /// two unit rotations, up to sign).
@@ -132,22 +134,6 @@ constexpr quat<T> conjugate(const quat<T>& q) noexcept { return {-q.x, -q.y, -q.
 template <class T>
 constexpr T length_squared(const quat<T>& q) noexcept { return dot(q, q); }
 
-namespace detail {
-template <class T>
-constexpr T max_abs(const quat<T>& q) noexcept {
-    T m = max_abs(q.x, q.y, q.z), n = abs(q.w);
-    return is_nan(n) ? n : (n > m ? n : m);
-}
-template <class T>
-constexpr bool has_nan(const quat<T>& q) noexcept {
-    return is_nan(q.x) || is_nan(q.y) || is_nan(q.z) || is_nan(q.w);
-}
-template <class T>
-constexpr quat<T> nan_quat() noexcept {
-    return {quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>()};
-}
-}  // namespace detail
-
 /// |q| = sqrt(w² + x² + y² + z²), without overflow or underflow anywhere in the type's range
 /// (exact power-of-two rescaling). +inf if a component is infinite, NaN if one is NaN.
 template <class T>
@@ -160,30 +146,6 @@ inline T length(const quat<T>& q) noexcept {
     const T s = detail::square_scale(m);
     return std::sqrt(length_squared(q * s)) / s;
 }
-
-namespace detail {
-// try_normalize where |q|² is out of squares_in_range: NaN, zero, infinite or extreme components.
-// A separate function, so the common-case fast path stays small enough to inline.
-template <class T>
-std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
-    if (has_nan(q)) return std::nullopt;
-    const T m = max_abs(q);
-    if (m == T(0)) return std::nullopt;
-    if (is_inf(m)) {
-        auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
-        return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
-    }
-    const quat<T> u = q * square_scale(m);
-    const T len = std::sqrt(length_squared(u));
-    return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
-}
-// normalize where |q|² is out of squares_in_range.
-template <class T>
-quat<T> normalize_guarded(const quat<T>& q) noexcept {
-    if (has_nan(q)) return nan_quat<T>();
-    return try_normalize_guarded(q).value_or(quat<T>{});
-}
-}  // namespace detail
 
 /// q / |q|, or nothing when q is zero or has a NaN component. A quaternion with infinite components
 /// normalizes to the direction of those components (each ±1 before normalizing, the rest 0).

@@ -25,7 +25,9 @@
 #include "../quat.hpp"
 #include "../rotation.hpp"
 #include "../vec3.hpp"
-#include "config.hpp"
+#include "batch_kernels.hpp"
+#include "fp.hpp"
+#include "traits.hpp"
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <immintrin.h>  // sqrt of a block only (see sqrt_block)
@@ -430,6 +432,19 @@ bool soa_pairs_aliasing_ok(const quat_arrays<const T>& q, const T* ix, const T* 
         for (int j = k + 1; j < 3; ++j)
             if (ranges_overlap(outs[k], n, outs[j], n)) return false;
     }
+    return true;
+}
+// Every element unit (detail::is_unit_quat), for the unit_* preconditions (only in assertions).
+template <class T>
+bool all_unit(const quat<T>* q, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_unit_quat(q[i])) return false;
+    return true;
+}
+template <class T>
+bool all_unit(const quat_arrays<const T>& q, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_unit_quat(quat<T>{q.x[i], q.y[i], q.z[i], q.w[i]})) return false;
     return true;
 }
 template <class T>

@@ -1,16 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Internal: the assertion hook and the floating-point helpers every header shares.
+// Internal: the floating-point helpers every header shares.
 #pragma once
 
 #include <limits>
 #include <type_traits>
 
-// Preconditions are checked by HAMILTON_ASSERT, which defaults to assert() and may be redefined
-// (before the first hamilton include) to a project's own handler or to nothing.
-#ifndef HAMILTON_ASSERT
-#include <cassert>
-#define HAMILTON_ASSERT(condition) assert(condition)
-#endif
+#include "../config.hpp"
+#include "../constants.hpp"
 
 namespace hamilton::detail {
 
@@ -35,9 +31,9 @@ template <class T>
 constexpr T quiet_nan() noexcept {
     return std::numeric_limits<T>::quiet_NaN();
 }
-/// π to the precision of T.
+// The public hamilton::pi<T> (constants.hpp), under the name the internals use.
 template <class T>
-inline constexpr T pi = static_cast<T>(3.141592653589793238462643383279502884L);
+inline constexpr T pi = hamilton::pi<T>;
 
 // 2^e, exact, for |e| within the type's exponent range.
 template <class T>
@@ -80,12 +76,6 @@ constexpr bool squares_in_range(T n) noexcept {
 }
 
 }  // namespace hamilton::detail
-
-// Fast-math lets the compiler assume no NaN or infinity exists, which deletes the checks that give
-// degenerate input its documented answer. Refuse it unless the user says they accept that.
-#if defined(__FAST_MATH__) && !defined(HAMILTON_ALLOW_FAST_MATH)
-#error "hamilton: -ffast-math removes the NaN/infinity handling and small-angle branches this library documents; define HAMILTON_ALLOW_FAST_MATH to build anyway (see README, 'Fast math')."
-#endif
 
 // The out-of-line cold paths of the inline fast paths (degenerate or far-from-unit input): kept out
 // of the caller so the common case stays small enough to inline and to vectorize around.
