@@ -7,10 +7,13 @@
 #include <cstddef>
 
 #include "config.hpp"
+#include "detail/batch_anim.hpp"  // animation and skinning: pose blending, compose, palettes, SoA pairs
 #include "detail/batch_kernels.hpp"
 #include "detail/traits.hpp"
 #include "mat3.hpp"
+#include "mat4.hpp"
 #include "quat.hpp"
+#include "quat_arrays.hpp"
 #include "rotation.hpp"
 #include "vec3.hpp"
 
@@ -90,27 +93,6 @@ void rotate(const quat<T>* unit_q, const vec3<T>* in, vec3<T>* out, std::size_t 
     detail::rotate_pairs(unit_q, in, out, n);
 }
 
-/// Four arrays holding the x, y, z and w components of quaternions (structure of arrays): element i
-/// is {x[i], y[i], z[i], w[i]}, the four arrays distinct. T may be const (an input view); a view of
-/// T converts to one of const T.
-template <class T>
-struct quat_arrays {
-    T* x;
-    T* y;
-    T* z;
-    T* w;
-    template <class U = T, class = std::enable_if_t<!std::is_const_v<U>>>
-    constexpr operator quat_arrays<const U>() const noexcept {
-        return {x, y, z, w};
-    }
-};
-
-}  // namespace hamilton
-
-// Animation and skinning (pose blending, compose, normalize, palettes, pairs SoA): the kernels.
-#include "detail/batch_anim.hpp"
-
-namespace hamilton {
 
 // Arrays of quaternions, element by element. Aliasing: each output may be one of its inputs exactly
 // (in place); otherwise it must not overlap any input. Each result has the same bits as the

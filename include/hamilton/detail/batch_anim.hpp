@@ -25,6 +25,7 @@
 #include "../quat.hpp"
 #include "../rotation.hpp"
 #include "../vec3.hpp"
+#include "../quat_arrays.hpp"
 #include "batch_kernels.hpp"
 #include "fp.hpp"
 #include "traits.hpp"
