@@ -71,11 +71,11 @@ constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& center, con
 template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
     // The common case, |q|² within near_unit of 1: no division. Otherwise the scale comes from out
-    // of line (one call, two T in registers), and the same 9-sum formula builds the matrix.
+    // of line (one call, two T in registers), and the matrix is built here with each product scaled.
     const T n = length_squared(q);
     if (detail::is_near_unit(n)) return detail::scaled_rotation_matrix(q, detail::near_unit_two_over(n));
     const detail::rotation_scale<T> r = detail::to_mat3_scale(q);
-    return detail::scaled_rotation_matrix(q * r.k, r.s);
+    return detail::rotation_matrix(q * r.k, r.s);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.

@@ -57,6 +57,18 @@ constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
             vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};  // column 2: image of z
 }
 
+// The rotation matrix of q with s = 2 / |q|² given, each product scaled (the cold path's formula,
+// whose rounding the accuracy bounds of far-from-unit q were measured with). NaN s: all NaN.
+template <class T>
+constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
+    const T xx = q.x * q.x * s, yy = q.y * q.y * s, zz = q.z * q.z * s;
+    const T xy = q.x * q.y * s, xz = q.x * q.z * s, yz = q.y * q.z * s;
+    const T wx = q.w * q.x * s, wy = q.w * q.y * s, wz = q.w * q.z * s;
+    return {vec3<T>{T(1) - (yy + zz), xy + wz, xz - wy},   // column 0: image of x
+            vec3<T>{xy - wz, T(1) - (xx + zz), yz + wx},   // column 1: image of y
+            vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
+}
+
 // For |q|² = n = 1 + d with |d| <= near_unit: s = 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
 // division.
 template <class T>
