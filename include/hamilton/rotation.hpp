@@ -70,18 +70,18 @@ constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& center, con
 /// Built with 2 / |q|², so any non-zero finite q (drift, or any magnitude) gives the rotation of
 /// q / |q|; a zero, infinite or NaN quaternion gives an all-NaN matrix.
 template <class T>
-constexpr mat3<T> to_mat3(const quat<T>& q_any) noexcept {
-    const T n_any = length_squared(q_any);
-    if (detail::squares_in_range(n_any)) return detail::rotation_matrix(q_any, T(2) / n_any);  // common case
-    // An exact power-of-two rescaling keeps |q|² in range for every finite q.
-    const quat<T> q = q_any * detail::square_scale(detail::max_abs(q_any));
+HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
+    // The common case, |q|² within near_unit of 1: no division. Otherwise the scale comes from out
+    // of line (one call, two T in registers), and the matrix is built here with each product scaled.
     const T n = length_squared(q);
-    return detail::rotation_matrix(q, (detail::is_zero(n) || detail::is_inf(n)) ? detail::quiet_nan<T>() : T(2) / n);
+    if (detail::is_near_unit(n)) return detail::scaled_rotation_matrix(q, detail::near_unit_two_over(n));
+    const detail::rotation_scale<T> r = detail::to_mat3_scale(q);
+    return detail::rotation_matrix(q * r.k, r.s);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
 template <class T>
-constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
     return mat4<T>(to_mat3(q), translation);
 }
 
@@ -117,28 +117,30 @@ axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
 
 /// The unit quaternion (w >= 0) of the rotation matrix m, or nothing when m is not a rotation:
 /// det(m) <= 0 (a reflection or a singular matrix), a zero column, or a non-finite entry.
-/// Each column is normalized first, so the linear part of a model matrix with positive scale,
+/// Unless every |column|² is within sqrt(ε) / 4 of 1 (a rotation matrix to rounding), each column
+/// is normalized first, so the linear part of a model matrix with positive scale,
 /// m = R * diag(sx, sy, sz), gives R's rotation; a slightly non-orthonormal m (drift) gives a unit
 /// quaternion within O(drift) of the right rotation. Shepperd's largest-component method: accurate
 /// at every angle, half turns included.
 template <class T>
-inline std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
-    // The common case: each column's |c|² in range, so every entry is finite, no column is zero, and
-    // c / |c| needs no rescaling: the same arithmetic as the guarded path, without its checks.
-    const vec3<T> a0 = m.column(0), a1 = m.column(1), a2 = m.column(2);
-    const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
-    if (detail::squares_in_range(n0) && detail::squares_in_range(n1) && detail::squares_in_range(n2)) {
-        const mat3<T> u{a0 / std::sqrt(n0), a1 / std::sqrt(n1), a2 / std::sqrt(n2)};
-        if (!(determinant(u) > T(0))) return std::nullopt;
-        return detail::shepperd(u);
+HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
+    // The common case, a rotation matrix to rounding: every |column|² = 1 + d with |d| <= near_unit
+    // (so every entry is finite). Shepperd's final normalization removes any common scale, and the
+    // rest of d moves the result by O(d): a few ε for a rotation rounded to T (within the accuracy
+    // bounds), O(drift) for drift, as documented. The reflection and singularity check stays.
+    const T n0 = length_squared(m.column(0)), n1 = length_squared(m.column(1)), n2 = length_squared(m.column(2));
+    if (static_cast<unsigned>(detail::is_near_unit(n0)) & static_cast<unsigned>(detail::is_near_unit(n1)) &
+        static_cast<unsigned>(detail::is_near_unit(n2))) {
+        if (!(determinant(m) > T(0))) return std::nullopt;
+        return detail::shepperd(m);
     }
-    return detail::try_from_mat3_guarded(m);
+    return detail::try_from_mat3_scaled(m);
 }
 
 /// try_from_mat3(m), or a NaN quaternion where that gives nothing (a reflection, a singular or a
 /// non-finite m): a reflection is reported, never silently turned into a rotation.
 template <class T>
-inline quat<T> from_mat3(const mat3<T>& m) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> from_mat3(const mat3<T>& m) noexcept {
     const std::optional<quat<T>> q = try_from_mat3(m);
     return q ? *q : detail::nan_quat<T>();
 }

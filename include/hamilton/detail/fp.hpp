@@ -156,3 +156,20 @@ constexpr bool squares_in_range(T n) noexcept {
 }
 
 }  // namespace hamilton::detail
+
+// The out-of-line cold paths of the inline fast paths (degenerate or far-from-unit input): kept out
+// of the caller so the common case stays small enough to inline and to vectorize around.
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_COLD __attribute__((noinline, cold))
+#elif defined(_MSC_VER)
+#define HAMILTON_DETAIL_COLD __declspec(noinline)
+#else
+#define HAMILTON_DETAIL_COLD
+#endif
+// The fast paths themselves: inlined into the caller's loop even where the compiler's heuristics
+// would not (clang -O2 kept to_mat3 out of line: a call and a 36-byte copy through the stack per matrix).
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_INLINE __attribute__((always_inline)) inline
+#else
+#define HAMILTON_DETAIL_INLINE inline
+#endif

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Internal: the machinery behind rotation.hpp: the rotation matrix of a scaled q, Shepperd's method and the guarded from-matrix path, any_perpendicular.
+// Internal: the machinery behind rotation.hpp: the rotation matrix of a near-unit or rescaled q, Shepperd's method and the
+// scaled and guarded from-matrix paths, any_perpendicular.
 // The public header includes it first; it declares the class templates it works on, and its
 // templates reach the public functions by argument-dependent lookup.
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "fp.hpp"
@@ -31,7 +33,32 @@ constexpr vec3<T> nan_vec3() noexcept {
 }  // namespace detail
 
 namespace detail {
-// The rotation matrix of q with s = 2 / |q|² given (NaN s gives an all-NaN matrix).
+// |d| <= near_unit<T> (a power of two, at most sqrt(ε) / 4) is what "|q|² = 1 + d is unit to
+// rounding" means for the fast paths: then 2 / |q|² = 2 (2 - |q|²) (1 + O(d²)), a relative error
+// below ε / 16, and a column of a rotation matrix of length 1 + O(d) needs no normalizing for
+// from_mat3's bounds.
+template <class T>
+inline constexpr T near_unit = pow2<T>(-((std::numeric_limits<T>::digits + 4) / 2));
+template <class T>
+constexpr bool is_near_unit(T n) noexcept {  // both compares evaluated: no branch; NaN gives false
+    return static_cast<bool>(static_cast<unsigned>(n - T(1) <= near_unit<T>) &
+                             static_cast<unsigned>(n - T(1) >= -near_unit<T>));
+}
+
+// The rotation matrix of q with s = 2 / |q|² given: the 9 products scaled once, as the 9 sums they
+// form (GLM's count plus 9 scalings). NaN s gives an all-NaN matrix.
+template <class T>
+constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return {vec3<T>{T(1) - s * (yy + zz), s * (xy + wz), s * (xz - wy)},   // column 0: image of x
+            vec3<T>{s * (xy - wz), T(1) - s * (xx + zz), s * (yz + wx)},   // column 1: image of y
+            vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};  // column 2: image of z
+}
+
+// The rotation matrix of q with s = 2 / |q|² given, each product scaled (the cold path's formula,
+// whose rounding the accuracy bounds of far-from-unit q were measured with). NaN s: all NaN.
 template <class T>
 constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
     const T xx = q.x * q.x * s, yy = q.y * q.y * s, zz = q.z * q.z * s;
@@ -40,6 +67,29 @@ constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
     return {vec3<T>{T(1) - (yy + zz), xy + wz, xz - wy},   // column 0: image of x
             vec3<T>{xy - wz, T(1) - (xx + zz), yz + wx},   // column 1: image of y
             vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
+}
+
+// For |q|² = n = 1 + d with |d| <= near_unit: s = 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
+// division.
+template <class T>
+constexpr T near_unit_two_over(T n) noexcept {
+    return T(2) * (T(2) - n);
+}
+
+// to_mat3's scale for a q with |q|² not near 1: an exact power-of-two factor k that keeps |k q|² in
+// range for every finite q, and s = 2 / |k q|² (NaN for a zero, infinite or NaN q). Two T, so both
+// come back in registers and the matrix is built once, in the caller.
+template <class T>
+struct rotation_scale {
+    T k, s;
+};
+template <class T>
+HAMILTON_DETAIL_COLD constexpr rotation_scale<T> to_mat3_scale(const quat<T>& q) noexcept {
+    const T n = length_squared(q);
+    if (squares_in_range(n)) return {T(1), T(2) / n};
+    const T k = square_scale(max_abs(q));
+    const T nk = length_squared(q * k);
+    return {k, (is_zero(nk) || is_inf(nk)) ? quiet_nan<T>() : T(2) / nk};
 }
 }  // namespace detail
 
@@ -52,22 +102,23 @@ namespace detail {
 // (t, sums) normalized: one sqrt and the normalize's divisions, no separate sqrt(t) and 1 / (4c).
 // Returns a unit quaternion with w >= 0.
 template <class T>
-quat<T> shepperd(const mat3<T>& m) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T tw = T(1) + m00 + m11 + m22;
     const T tx = T(1) + m00 - m11 - m22;
     const T ty = T(1) - m00 + m11 - m22;
     const T tz = T(1) - m00 - m11 + m22;
-    quat<T> q;
-    if (tw >= tx && tw >= ty && tw >= tz)
-        q = {m(2, 1) - m(1, 2), m(0, 2) - m(2, 0), m(1, 0) - m(0, 1), tw};
-    else if (tx >= ty && tx >= tz)
-        q = {tx, m(0, 1) + m(1, 0), m(0, 2) + m(2, 0), m(2, 1) - m(1, 2)};
-    else if (ty >= tz)
-        q = {m(0, 1) + m(1, 0), ty, m(1, 2) + m(2, 1), m(0, 2) - m(2, 0)};
-    else
-        q = {m(0, 2) + m(2, 0), m(1, 2) + m(2, 1), tz, m(1, 0) - m(0, 1)};
-    q = normalize(q);
+    const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
+    const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
+    // The largest of tw, tx, ty, tz (the first on ties), chosen by selects, not branches: which one
+    // wins varies from matrix to matrix, and a mispredicted branch costs more than the four candidates.
+    const auto ge = [](T a, T b) { return static_cast<unsigned>(a >= b); };  // 0 or 1, no short circuit
+    const bool pw = (ge(tw, tx) & ge(tw, ty) & ge(tw, tz)) != 0;
+    const bool px = (static_cast<unsigned>(!pw) & ge(tx, ty) & ge(tx, tz)) != 0;
+    const bool py = (static_cast<unsigned>(!pw) & static_cast<unsigned>(!px) & ge(ty, tz)) != 0;
+    const quat<T> c{pw ? d21 : px ? tx : py ? s01 : s02, pw ? d02 : px ? s01 : py ? ty : s12,
+                    pw ? d10 : px ? s02 : py ? s12 : tz, pw ? tw : px ? d21 : py ? d02 : d10};
+    const quat<T> q = normalize(c);
     return q.w < T(0) ? -q : q;
 }
 
@@ -81,6 +132,20 @@ std::optional<quat<T>> try_from_mat3_guarded(const mat3<T>& m) noexcept {
     const mat3<T> n{c0, c1, c2};
     if (!(determinant(n) > T(0))) return std::nullopt;  // also catches a zero column
     return shepperd(n);
+}
+
+// try_from_mat3 for any other m: each column normalized first (scaled model matrices, drift), with
+// the range guard of try_from_mat3_guarded for zero, non-finite or extreme columns.
+template <class T>
+HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& m) noexcept {
+    const vec3<T> a0 = m.column(0), a1 = m.column(1), a2 = m.column(2);
+    const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
+    if (squares_in_range(n0) && squares_in_range(n1) && squares_in_range(n2)) {
+        const mat3<T> u{a0 / std::sqrt(n0), a1 / std::sqrt(n1), a2 / std::sqrt(n2)};
+        if (!(determinant(u) > T(0))) return std::nullopt;
+        return shepperd(u);
+    }
+    return try_from_mat3_guarded(m);
 }
 }  // namespace detail
 

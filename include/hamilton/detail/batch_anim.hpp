@@ -1,0 +1,457 @@
+// SPDX-License-Identifier: MIT
+// Internal: the kernels of batch.hpp's animation and skinning functions (pose blending, compose,
+// normalize, skinning palettes, pairs in the structure-of-arrays layout).
+//
+// Every kernel computes, per element, the same expressions as the single-element function it
+// mirrors, so its results are the same bits (where the compiler does not contract a * b + c
+// differently in the two loops). Those functions have a fast path for the common case (|q|² in
+// squares_in_range) and an out-of-line cold path for the rest. The kernels run the fast path
+// branch-free over chunks of anim_chunk elements with __restrict pointers (what lets the compilers
+// vectorize at -O2 without runtime alias checks), OR together "this element needs the cold path",
+// and the driver recomputes a flagged chunk element by element with the single-element function.
+// In place (out == an input) the driver first copies the input chunk to the stack, so the kernel's
+// pointers never alias. The structure-of-arrays forms gather a chunk into the same stack buffers
+// and run the same kernels. Included by batch.hpp after its own internals (ranges_overlap,
+// rotate_pair) and its quat_arrays view.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "../interpolation.hpp"
+#include "../mat3.hpp"
+#include "../mat4.hpp"
+#include "../quat.hpp"
+#include "../rotation.hpp"
+#include "../vec3.hpp"
+#include "../quat_arrays.hpp"
+#include "batch_kernels.hpp"
+#include "fp.hpp"
+#include "traits.hpp"
+
+#if defined(__SSE2__) || defined(_M_X64)
+#include <immintrin.h>  // sqrt of a block only (see sqrt_block)
+#endif
+
+// __restrict is honoured on a function's own parameters (and forgotten once it is inlined), so the
+// kernels stay out of line: one call per chunk.
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_DETAIL_ANIM_NOINLINE __attribute__((noinline))
+#define HAMILTON_DETAIL_ANIM_RESTRICT __restrict
+#elif defined(_MSC_VER)
+#define HAMILTON_DETAIL_ANIM_NOINLINE __declspec(noinline)
+#define HAMILTON_DETAIL_ANIM_RESTRICT __restrict
+#else
+#define HAMILTON_DETAIL_ANIM_NOINLINE
+#define HAMILTON_DETAIL_ANIM_RESTRICT
+#endif
+// g++'s -O2 cost model ("very cheap") refuses any loop that needs a permutation, which every
+// array-of-structs loop of quaternions does; the kernels ask for the full one.
+#if defined(__GNUC__) && !defined(__clang__)
+#define HAMILTON_DETAIL_ANIM_VECTORIZE __attribute__((optimize("vect-cost-model=dynamic")))
+#else
+#define HAMILTON_DETAIL_ANIM_VECTORIZE
+#endif
+// As batch.hpp's pairs kernels: g++ compiles rotate_pair without contraction (see rotate_pair).
+#if defined(__GNUC__) && !defined(__clang__)
+#define HAMILTON_DETAIL_ANIM_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
+#else
+#define HAMILTON_DETAIL_ANIM_NO_CONTRACT
+#endif
+
+namespace hamilton {
+
+namespace detail {
+
+template <class T>
+struct anim_identity {
+    using type = T;
+};
+// A parameter type that takes no part in template argument deduction.
+template <class T>
+using anim_nondeduced = typename anim_identity<T>::type;
+
+// Elements per kernel call: a multiple of 16 (the widest vector of floats), small enough that the
+// stack copies of one chunk stay in L1.
+inline constexpr std::size_t anim_chunk = 64;
+
+// !squares_in_range(n) without a branch (both compares evaluated), so the loop stays vectorizable.
+template <class T>
+constexpr unsigned out_of_range(T n) noexcept {
+    return static_cast<unsigned>(!(n >= T(4) / (square_range<T>::limit * square_range<T>::limit))) |
+           static_cast<unsigned>(!(n <= square_range<T>::limit * square_range<T>::limit));
+}
+
+// v[j] = std::sqrt(v[j]) for j < m, m a multiple of 16. std::sqrt is a library call that may set
+// errno, which keeps g++ and clang 14 from vectorizing it unless the user passes -fno-math-errno;
+// the vector instructions are correctly rounded like it, so the results are the same bits.
+template <class T>
+inline void sqrt_chunk(T* v, std::size_t m) noexcept {
+#if defined(__SSE2__) || defined(_M_X64)
+    if constexpr (std::is_same_v<T, float>) {
+#if defined(__AVX__)
+        for (std::size_t k = 0; k < m; k += 8) _mm256_storeu_ps(v + k, _mm256_sqrt_ps(_mm256_loadu_ps(v + k)));
+#else
+        for (std::size_t k = 0; k < m; k += 4) _mm_storeu_ps(v + k, _mm_sqrt_ps(_mm_loadu_ps(v + k)));
+#endif
+        return;
+    } else if constexpr (std::is_same_v<T, double>) {
+#if defined(__AVX__)
+        for (std::size_t k = 0; k < m; k += 4) _mm256_storeu_pd(v + k, _mm256_sqrt_pd(_mm256_loadu_pd(v + k)));
+#else
+        for (std::size_t k = 0; k < m; k += 2) _mm_storeu_pd(v + k, _mm_sqrt_pd(_mm_loadu_pd(v + k)));
+#endif
+        return;
+    }
+#endif
+    for (std::size_t j = 0; j < m; ++j) v[j] = std::sqrt(v[j]);
+}
+
+template <class T>
+inline quat<T> load(const quat<T>* p, std::size_t i) noexcept {
+    // Component by component: a whole-struct copy is an aggregate load clang's vectorizer refuses.
+    return {p[i].x, p[i].y, p[i].z, p[i].w};
+}
+template <class T>
+inline void store(quat<T>* p, std::size_t i, const quat<T>& q) noexcept {
+    p[i].x = q.x;
+    p[i].y = q.y;
+    p[i].z = q.z;
+    p[i].w = q.w;
+}
+
+// The three quaternion kernels. m is a multiple of 16 and at most anim_chunk; t is read at
+// t[i * TS] (TS = 0: one weight). Each returns non-zero when an element needs the cold path.
+enum class quat_op { normalize, compose, nlerp };
+
+// out[i] = q[i] / sqrt(n[i]), normalize()'s fast path, with n[i] = |q[i]|² given.
+template <class T>
+inline void divide_by_sqrt(const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, T* n, quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT out,
+                           std::size_t m) noexcept {
+    sqrt_chunk(n, m);
+    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
+        const quat<T> e = load(q, i);
+        const T len = n[i];
+        store(out, i, quat<T>{e.x / len, e.y / len, e.z / len, e.w / len});
+    }
+}
+
+template <quat_op Op, std::size_t TS, class T>
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kernel(
+    const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT a, const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT b,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT t, quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
+    const std::size_t bulk = m & ~std::size_t(15);
+    unsigned bad = 0;
+    if constexpr (Op == quat_op::compose) {
+        for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
+    } else if constexpr (Op == quat_op::normalize) {
+        T n[anim_chunk];
+        for (std::size_t i = 0; i < bulk; ++i) {
+            n[i] = length_squared(load(a, i));
+            bad |= out_of_range(n[i]);
+        }
+        divide_by_sqrt(a, n, out, m);
+    } else {
+        // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
+        quat<T> blend[anim_chunk];
+        T n[anim_chunk];
+        for (std::size_t i = 0; i < bulk; ++i) {
+            const quat<T> p = load(a, i), q = load(b, i);
+            const T s = t[i * TS];
+            const quat<T> e = (T(1) - s) * p + s * (dot(p, q) < T(0) ? -q : q);
+            store(blend, i, e);
+            n[i] = length_squared(e);
+            bad |= out_of_range(n[i]);
+        }
+        divide_by_sqrt(blend, n, out, m);
+    }
+    return bad;
+}
+
+template <quat_op Op, class T>
+quat<T> quat_cold(const quat<T>& a, const quat<T>& b, T t) noexcept {
+    if constexpr (Op == quat_op::compose) {
+        (void)t;
+        return a * b;
+    } else if constexpr (Op == quat_op::normalize) {
+        (void)b, (void)t;
+        return normalize(a);
+    } else {
+        return nlerp(a, b, t);
+    }
+}
+
+// The arrays of one call: AoS (a, b, out pointers) or SoA (quat_arrays views), b unused for normalize.
+template <class T>
+struct aos_arrays {
+    const quat<T>* a;
+    const quat<T>* b;
+    quat<T>* out;
+};
+template <class T>
+struct soa_arrays {
+    quat_arrays<const T> a, b;
+    quat_arrays<T> out;
+};
+
+template <class T>
+void gather(const quat_arrays<const T>& v, std::size_t i, std::size_t m, quat<T>* dst) noexcept {
+    for (std::size_t j = 0; j < m; ++j) dst[j] = {v.x[i + j], v.y[i + j], v.z[i + j], v.w[i + j]};
+}
+template <class T>
+void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::size_t i) noexcept {
+    for (std::size_t j = 0; j < m; ++j) {
+        v.x[i + j] = src[j].x;
+        v.y[i + j] = src[j].y;
+        v.z[i + j] = src[j].z;
+        v.w[i + j] = src[j].w;
+    }
+}
+
+// Elements [0, n) of one quaternion operation, chunk by chunk (the tail and any flagged chunk by the
+// single-element function). t: the weights (TS = 1) or the one weight (TS = 0).
+template <quat_op Op, std::size_t TS, class T, class Arrays>
+void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
+    constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
+    constexpr bool binary = Op != quat_op::normalize;
+    bool alias_a = true, alias_b = true;
+    if constexpr (!soa) {
+        alias_a = arr.out == arr.a;
+        alias_b = binary && arr.out == arr.b;
+    }
+    quat<T> ca[anim_chunk], cb[anim_chunk], co[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const quat<T>* pa;
+        const quat<T>* pb = nullptr;
+        quat<T>* po;
+        if constexpr (soa) {
+            gather(arr.a, i, m, ca);
+            if constexpr (binary) gather(arr.b, i, m, cb);
+            pa = ca;
+            pb = cb;
+            po = co;
+        } else {
+            pa = arr.a + i;
+            if constexpr (binary) pb = arr.b + i;
+            po = arr.out + i;
+            if (alias_a) {
+                std::memcpy(static_cast<void*>(ca), pa, m * sizeof(quat<T>));
+                pa = ca;
+            }
+            if (alias_b) {
+                std::memcpy(static_cast<void*>(cb), pb, m * sizeof(quat<T>));
+                pb = cb;
+            }
+        }
+        const T* pt = t + i * TS;
+        std::size_t done = 0;
+        if (quat_kernel<Op, TS>(pa, pb, pt, po, m) == 0) done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) po[j] = quat_cold<Op>(pa[j], binary ? pb[j] : pa[j], pt[j * TS]);
+        if constexpr (soa) scatter(co, m, arr.out, i);
+    }
+}
+
+// A skinning palette entry: column j of to_mat3(q) times scale_j, translation t, in one of two
+// layouts. The scale is none, uniform (one T) or per axis (a vec3).
+enum class palette_scale { none, uniform, per_axis };
+enum class palette_layout { mat4_columns, rows3x4 };
+
+template <palette_scale S, class T>
+constexpr void scale_columns(mat3<T>& m, const T* uniform, const vec3<T>* axes, std::size_t i) noexcept {
+    if constexpr (S == palette_scale::uniform) {
+        const T s = uniform[i];
+        for (T& e : m.data) e = e * s;
+    } else if constexpr (S == palette_scale::per_axis) {
+        const T s[3] = {axes[i].x, axes[i].y, axes[i].z};
+        for (std::size_t c = 0; c < 3; ++c)
+            for (std::size_t r = 0; r < 3; ++r) m.data[3 * c + r] = m.data[3 * c + r] * s[c];
+    } else {
+        (void)m, (void)uniform, (void)axes, (void)i;
+    }
+}
+
+template <palette_layout L, class T, class Out>
+inline void write_palette(Out* out, std::size_t i, const mat3<T>& m, const vec3<T>& t) noexcept {
+    if constexpr (L == palette_layout::mat4_columns) {
+        T* d = out[i].data;
+        d[0] = m.data[0], d[1] = m.data[1], d[2] = m.data[2], d[3] = T(0);
+        d[4] = m.data[3], d[5] = m.data[4], d[6] = m.data[5], d[7] = T(0);
+        d[8] = m.data[6], d[9] = m.data[7], d[10] = m.data[8], d[11] = T(0);
+        d[12] = t.x, d[13] = t.y, d[14] = t.z, d[15] = T(1);
+    } else {
+        T* d = out + 12 * i;
+        d[0] = m.data[0], d[1] = m.data[3], d[2] = m.data[6], d[3] = t.x;
+        d[4] = m.data[1], d[5] = m.data[4], d[6] = m.data[7], d[7] = t.y;
+        d[8] = m.data[2], d[9] = m.data[5], d[10] = m.data[8], d[11] = t.z;
+    }
+}
+
+// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags.
+template <palette_scale S, palette_layout L, class T, class Out>
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_kernel(
+    const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT t,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
+    Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
+    unsigned bad = 0;
+    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
+        const quat<T> e = load(q, i);
+        const T n = length_squared(e);  // to_mat3's fast path
+        bad |= static_cast<unsigned>(!is_near_unit(n));
+        mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
+        scale_columns<S>(r, uniform, axes, i);
+        write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
+    }
+    return bad;
+}
+
+template <palette_scale S, palette_layout L, class T, class Out>
+void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>* axes, Out* out,
+             std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const T* u = S == palette_scale::uniform ? uniform + i : nullptr;
+        const vec3<T>* ax = S == palette_scale::per_axis ? axes + i : nullptr;
+        Out* o = L == palette_layout::mat4_columns ? out + i : out + 12 * i;
+        std::size_t done = 0;
+        if (palette_kernel<S, L>(q + i, t + i, u, ax, o, m) == 0) done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) {
+            mat3<T> r = to_mat3(q[i + j]);
+            scale_columns<S>(r, u, ax, j);
+            write_palette<L>(o, j, r, t[i + j]);
+        }
+    }
+}
+
+// slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
+// compiler vectorizes without -ffast-math (whose vector versions would change the results).
+template <class T, class A, class B, class W, class Out>
+HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
+                                                std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
+}
+template <class T>
+struct aos_in {
+    const quat<T>* p;
+    quat<T> operator()(std::size_t i) const noexcept { return p[i]; }
+};
+template <class T>
+struct soa_in {
+    quat_arrays<const T> a;
+    quat<T> operator()(std::size_t i) const noexcept { return {a.x[i], a.y[i], a.z[i], a.w[i]}; }
+};
+template <class T>
+struct aos_out {
+    quat<T>* p;
+    void operator()(std::size_t i, const quat<T>& q) const noexcept { p[i] = q; }
+};
+template <class T>
+struct soa_out {
+    quat_arrays<T> a;
+    void operator()(std::size_t i, const quat<T>& q) const noexcept {
+        a.x[i] = q.x;
+        a.y[i] = q.y;
+        a.z[i] = q.z;
+        a.w[i] = q.w;
+    }
+};
+template <class T>
+struct one_weight {
+    T t;
+    T operator()(std::size_t) const noexcept { return t; }
+};
+template <class T>
+struct weights {
+    const T* t;
+    T operator()(std::size_t i) const noexcept { return t[i]; }
+};
+
+// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair per element.
+template <class T>
+HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT qx, const T* HAMILTON_DETAIL_ANIM_RESTRICT qy,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT qz, const T* HAMILTON_DETAIL_ANIM_RESTRICT qw,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT ix, const T* HAMILTON_DETAIL_ANIM_RESTRICT iy,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT iz, T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT oz, std::size_t m) noexcept {
+    std::size_t i = 0;
+    for (const std::size_t bulk = m & ~std::size_t(15); i < bulk; ++i)
+        rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+    for (; i < m; ++i) rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
+}
+
+// In place (an output array is its input array), one chunk at a time from a stack copy of the points.
+template <class T>
+void rotate_pairs_soa(const quat_arrays<const T> q, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
+                      std::size_t n) noexcept {
+    if (ox != ix && oy != iy && oz != iz) return rotate_pairs_soa_kernel(q.x, q.y, q.z, q.w, ix, iy, iz, ox, oy, oz, n);
+    T cx[anim_chunk], cy[anim_chunk], cz[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        std::memcpy(cx, ix + i, m * sizeof(T));
+        std::memcpy(cy, iy + i, m * sizeof(T));
+        std::memcpy(cz, iz + i, m * sizeof(T));
+        rotate_pairs_soa_kernel(q.x + i, q.y + i, q.z + i, q.w + i, cx, cy, cz, ox + i, oy + i, oz + i, m);
+    }
+}
+
+// The four arrays of one structure-of-arrays view are distinct, and the output overlaps an input
+// only as that same input (in place).
+template <class T>
+bool soa_distinct(const quat_arrays<const T>& a, std::size_t n) noexcept {
+    const T* p[4] = {a.x, a.y, a.z, a.w};
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+            if (ranges_overlap(p[i], n, p[j], n)) return false;
+    return true;
+}
+template <class T>
+bool soa_in_place_or_disjoint(const quat_arrays<const T>& out, const quat_arrays<const T>& in,
+                              std::size_t n) noexcept {
+    if (out.x == in.x && out.y == in.y && out.z == in.z && out.w == in.w) return true;
+    const T* o[4] = {out.x, out.y, out.z, out.w};
+    const T* p[4] = {in.x, in.y, in.z, in.w};
+    for (const T* a : o)
+        for (const T* b : p)
+            if (ranges_overlap(a, n, b, n)) return false;
+    return true;
+}
+// rotate()'s SoA pairs form: each output array is its own input array or overlaps no input, and
+// the output arrays are disjoint.
+template <class T>
+bool soa_pairs_aliasing_ok(const quat_arrays<const T>& q, const T* ix, const T* iy, const T* iz, const T* ox,
+                           const T* oy, const T* oz, std::size_t n) noexcept {
+    const T* const qs[4] = {q.x, q.y, q.z, q.w};
+    const T* const ins[3] = {ix, iy, iz};
+    const T* const outs[3] = {ox, oy, oz};
+    for (int k = 0; k < 3; ++k) {
+        for (const T* a : qs)
+            if (ranges_overlap(outs[k], n, a, n)) return false;
+        for (int j = 0; j < 3; ++j)
+            if (outs[k] == ins[j] ? j != k : ranges_overlap(outs[k], n, ins[j], n)) return false;
+        for (int j = k + 1; j < 3; ++j)
+            if (ranges_overlap(outs[k], n, outs[j], n)) return false;
+    }
+    return true;
+}
+// Every element unit (detail::is_unit_quat), for the unit_* preconditions (only in assertions).
+template <class T>
+bool all_unit(const quat<T>* q, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_unit_quat(q[i])) return false;
+    return true;
+}
+template <class T>
+bool all_unit(const quat_arrays<const T>& q, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_unit_quat(quat<T>{q.x[i], q.y[i], q.z[i], q.w[i]})) return false;
+    return true;
+}
+template <class T>
+bool aos_in_place_or_disjoint(const quat<T>* out, const quat<T>* in, std::size_t n) noexcept {
+    return out == in || !ranges_overlap(out, n, in, n);
+}
+
+}  // namespace detail
+}  // namespace hamilton
