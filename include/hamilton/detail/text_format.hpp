@@ -51,7 +51,7 @@ std::to_chars_result write_real_printf(char* first, char* last, T v) noexcept {
         const char* b = buf + (buf[0] == '-' ? 1 : 0);
         T back{};
         if (scan_number(b, buf + n) == buf + n && read_real_strto(b, buf + n, back) == parse_errc::ok &&
-            (buf[0] == '-' ? -back : back) == v)
+            equal(buf[0] == '-' ? -back : back, v))
             break;
     }
     if (static_cast<std::size_t>(last - first) < n) return {last, std::errc::value_too_large};
