@@ -75,6 +75,29 @@ std::string show(const std::optional<T>& o) {
     return o ? show(*o) : std::string("nullopt");
 }
 
+// Fast math (HAMILTON_TEST_FAST_MATH builds) breaks some IEEE claims by design; each such row names
+// the reason and checks its fast-math expectation instead, in those builds only:
+//  - recip: 1/sqrt(x) becomes rsqrt(x) and one Newton step (g++, float), x / y may become x · (1/y):
+//    a result that IEEE gives exactly (a unit component, an identity) may be an ulp off.
+//  - daz: flush-to-zero and denormals-are-zero: a subnormal input reads as 0 (and a product whose
+//    exact value is subnormal is 0), so the row gets the documented answer for a zero input.
+//  - top: x / y may become x · (1/y), and 1/y of a y above 1/min is subnormal, so 0.
+constexpr bool fast_math = HAMILTON_TEST_FAST_MATH != 0;
+constexpr const char* recip = "recip: rsqrt + Newton / reciprocal";
+constexpr const char* daz = "daz: the subnormal input reads as 0";
+constexpr const char* top = "top: 1/y of a huge y flushes to 0";
+inline std::string fm(const char* why, const std::string& call) {
+    return "fast math (" + std::string(why) + "): " + call;
+}
+/// Where denormals-are-zero applies: fast math with SSE (float, double); x87 long double has no DAZ.
+template <class T>
+constexpr bool daz_v = fast_math && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+/// Each component 0 or subnormal: what a denormals-are-zero build reads as the zero vector.
+template <class T>
+bool reads_as_zero(T v) {
+    return std::fabs(v) < std::numeric_limits<T>::min();
+}
+
 /// One row: the call, what it returned, what is documented, and whether they agree.
 struct row {
     std::string call, got, want;
@@ -86,51 +109,68 @@ struct table {
     std::vector<row> rows;
 
     // Exact results (signed zeros compared unless `signs` is false).
-    void is(const char* call, T got, T want, bool signs = true) {
+    void is(const std::string& call, T got, T want, bool signs = true) {
         rows.push_back({call, show(got), show(want), signs ? same(got, want) : equal(got, want)});
     }
-    void is(const char* call, const quat<T>& got, const quat<T>& want, bool signs = false) {
+    void is(const std::string& call, const quat<T>& got, const quat<T>& want, bool signs = false) {
         auto eq = [&](T a, T b) { return signs ? same(a, b) : equal(a, b); };
         rows.push_back({call, show(got), show(want),
                         eq(got.x, want.x) && eq(got.y, want.y) && eq(got.z, want.z) && eq(got.w, want.w)});
     }
-    void is(const char* call, const vec3<T>& got, const vec3<T>& want, bool signs = false) {
+    void is(const std::string& call, const vec3<T>& got, const vec3<T>& want, bool signs = false) {
         auto eq = [&](T a, T b) { return signs ? same(a, b) : equal(a, b); };
         rows.push_back({call, show(got), show(want), eq(got.x, want.x) && eq(got.y, want.y) && eq(got.z, want.z)});
     }
-    void is(const char* call, const std::optional<quat<T>>& got, const std::optional<quat<T>>& want) {
+    void is(const std::string& call, const std::optional<quat<T>>& got, const std::optional<quat<T>>& want) {
         const bool ok = got.has_value() == want.has_value() &&
                         (!got || (equal(got->x, want->x) && equal(got->y, want->y) &&
                                   equal(got->z, want->z) && equal(got->w, want->w)));
         rows.push_back({call, show(got), show(want), ok});
     }
     // Within `ulps` of a long double reference, in ulps of the reference's magnitude.
-    void near(const char* call, const quat<T>& got, const quat<long double>& want, double ulps) {
+    void near(const std::string& call, const quat<T>& got, const quat<long double>& want, double ulps) {
         const double e = hamilton::test::error_ulps(got, want);
         rows.push_back({call, show(got), show(want) + " within " + show(ulps) + " ulps", e <= ulps});
     }
-    void near(const char* call, const vec3<T>& got, const vec3<long double>& want, double ulps) {
+    void near(const std::string& call, const vec3<T>& got, const vec3<long double>& want, double ulps) {
         const double e = hamilton::test::error_ulps(got, want);
         rows.push_back({call, show(got), show(want) + " within " + show(ulps) + " ulps", e <= ulps});
     }
-    void near(const char* call, T got, long double want, double ulps) {
+    void near(const std::string& call, T got, long double want, double ulps) {
         const double e = hamilton::test::error_ulps(got, want);
         rows.push_back({call, show(got), show(want) + " within " + show(ulps) + " ulps", e <= ulps});
     }
-    void all_nan(const char* call, const quat<T>& got) {
+    // An exact IEEE claim whose fast-math expectation is the same value within `ulps` (recip).
+    void exact(const std::string& call, const quat<T>& got, const quat<T>& want, double ulps, bool signs = false) {
+        if (fast_math) near(fm(recip, call), got, quat<long double>(want), ulps);
+        else is(call, got, want, signs);
+    }
+    void exact(const std::string& call, T got, T want, double ulps) {
+        if (fast_math) near(fm(recip, call), got, static_cast<long double>(want), ulps);
+        else is(call, got, want);
+    }
+    void exact(const std::string& call, const std::optional<quat<T>>& got, const quat<T>& want, double ulps) {
+        if (fast_math) {
+            if (got) near(fm(recip, call), *got, quat<long double>(want), ulps);
+            else that(fm(recip, call), want, "a value", false);
+        } else {
+            is(call, got, want);
+        }
+    }
+    void all_nan(const std::string& call, const quat<T>& got) {
         rows.push_back({call, show(got), "all NaN",
                         hamilton::test::is_nan(got.x) && hamilton::test::is_nan(got.y) && hamilton::test::is_nan(got.z) && hamilton::test::is_nan(got.w)});
     }
-    void all_nan(const char* call, const vec3<T>& got) {
+    void all_nan(const std::string& call, const vec3<T>& got) {
         rows.push_back({call, show(got), "all NaN", hamilton::test::is_nan(got.x) && hamilton::test::is_nan(got.y) && hamilton::test::is_nan(got.z)});
     }
-    void all_nan(const char* call, const mat3<T>& got) {
+    void all_nan(const std::string& call, const mat3<T>& got) {
         bool ok = true;
         for (T e : got.data) ok = ok && hamilton::test::is_nan(e);
         rows.push_back({call, show(got), "all NaN", ok});
     }
     template <class V>
-    void that(const char* call, const V& got, const char* want, bool ok) {
+    void that(const std::string& call, const V& got, const char* want, bool ok) {
         rows.push_back({call, show(got), want, ok});
     }
 };
@@ -221,15 +261,16 @@ table<T> quat_table() {
     t.is("normalize(-zero)", normalize(nzero), one, true);
     t.all_nan("normalize(nan_w)", normalize(nan_w));
     t.all_nan("normalize(inf, nan)", normalize(inf_nan));
-    t.is("normalize(inf_x)", normalize(inf_x), Q{1, 0, 0, 0});
+    t.exact("normalize(inf_x)", normalize(inf_x), Q{1, 0, 0, 0}, 1);
     t.near("normalize(inf, -inf, 0, 1)", normalize(inf_mix), quat<L>{std::sqrt(0.5L), -std::sqrt(0.5L), 0, 0}, 1);
     t.near("normalize(max4)", normalize(max4), quat<L>{0.5L, 0.5L, 0.5L, 0.5L}, 1);
-    t.near("normalize(3 den, 4 den, 0, 0)", normalize(den34), quat<L>{0.6L, 0.8L, 0, 0}, 2);
-    t.is("normalize(min, 0, 0, 0)", normalize(min_x), Q{1, 0, 0, 0});
+    if (daz_v<T>) t.is(fm(daz, "normalize(3 den, 4 den, 0, 0) = identity (zero q)"), normalize(den34), one);
+    else t.near("normalize(3 den, 4 den, 0, 0)", normalize(den34), quat<L>{0.6L, 0.8L, 0, 0}, 2);
+    t.exact("normalize(min, 0, 0, 0)", normalize(min_x), Q{1, 0, 0, 0}, 1);
     t.is("try_normalize(zero)", try_normalize(zero), std::nullopt);
     t.is("try_normalize(nan_x)", try_normalize(nan_x), std::nullopt);
-    t.is("try_normalize(inf_x)", try_normalize(inf_x), Q{1, 0, 0, 0});
-    t.is("try_normalize(min, 0, 0, 0)", try_normalize(min_x), Q{1, 0, 0, 0});
+    t.exact("try_normalize(inf_x)", try_normalize(inf_x), Q{1, 0, 0, 0}, 1);
+    t.exact("try_normalize(min, 0, 0, 0)", try_normalize(min_x), Q{1, 0, 0, 0}, 1);
 
     // inverse: zero and NaN -> NaN (try_: nullopt); infinite -> zero; no spurious over/underflow.
     t.all_nan("inverse(zero)", inverse(zero));
@@ -237,14 +278,20 @@ table<T> quat_table() {
     t.all_nan("inverse(nan_x)", inverse(nan_x));
     t.is("inverse(inf_w)", inverse(inf_w), zero);
     t.is("inverse(inf_mix)", inverse(inf_mix), zero);
-    t.is("inverse(min, 0, 0, 0) = -1/min i", inverse(min_x), Q{-1 / H::min, 0, 0, 0});
+    t.exact("inverse(min, 0, 0, 0) = -1/min i", inverse(min_x), Q{-1 / H::min, 0, 0, 0}, 1);
     t.is("inverse(max real) = 1/max, not 0", inverse(Q::real(H::max)), Q::real(1 / H::max));
-    t.near("inverse(max/2 x4)", inverse(half_max4),
-           quat<L>{-0.5L / H::max, -0.5L / H::max, -0.5L / H::max, 0.5L / H::max}, 2);
+    if (daz_v<T>) {  // the exact result, 2^-129 (float), is subnormal
+        const Q r = inverse(half_max4);
+        t.that(fm(daz, "inverse(max/2 x4) = 0 (subnormal result)"), r, "reads as 0",
+               reads_as_zero(r.x) && reads_as_zero(r.y) && reads_as_zero(r.z) && reads_as_zero(r.w));
+    } else {
+        t.near("inverse(max/2 x4)", inverse(half_max4),
+               quat<L>{-0.5L / H::max, -0.5L / H::max, -0.5L / H::max, 0.5L / H::max}, 2);
+    }
     t.is("try_inverse(zero)", try_inverse(zero), std::nullopt);
     t.is("try_inverse(nan_w)", try_inverse(nan_w), std::nullopt);
     t.is("try_inverse(inf_x)", try_inverse(inf_x), zero);
-    t.is("inverse(identity)", inverse(one), Q{H::nz, H::nz, H::nz, 1}, true);
+    t.exact("inverse(identity)", inverse(one), Q{H::nz, H::nz, H::nz, 1}, 1, true);
     return t;
 }
 
@@ -287,12 +334,14 @@ table<T> functions_table() {
     t.all_nan("log(nan_w)", log(nan_w));
     t.all_nan("log(nan_x)", log(nan_x));
     t.is("log(+inf) = +inf", log(inf_w), Q{0, 0, 0, H::inf});
-    t.near("log(-inf) = inf + pi i", log(ninf_w) - Q{0, 0, 0, H::inf}, quat<L>{pi, 0, 0, 0}, 1);
+    t.is("log(-inf): real part +inf", log(ninf_w).w, H::inf);
+    t.near("log(-inf): vector part pi i", vector_part(log(ninf_w)), vec3<L>{pi, 0, 0}, 1);
     t.near("log(max4) is finite: ln(2 max) + pi/3 (i+j+k)/sqrt3", log(max4),
            quat<L>{pi / 3 / std::sqrt(3.0L), pi / 3 / std::sqrt(3.0L), pi / 3 / std::sqrt(3.0L),
                    std::log(2.0L) + std::log(static_cast<L>(H::max))},
            2);
-    t.near("log(den i) = ln den + pi/2 i", log(den_x), quat<L>{pi / 2, 0, 0, std::log(static_cast<L>(H::den))}, 2);
+    if (daz_v<T>) t.is(fm(daz, "log(den i) = log(0) = -inf"), log(den_x), Q{0, 0, 0, -H::inf});
+    else t.near("log(den i) = ln den + pi/2 i", log(den_x), quat<L>{pi / 2, 0, 0, std::log(static_cast<L>(H::den))}, 2);
 
     // pow
     t.is("pow(nan, 0) = 1", pow(nan_x, 0), one, true);
@@ -320,8 +369,13 @@ table<T> functions_table() {
     t.is("sqrt(+inf) = +inf", sqrt(inf_w), Q{0, 0, 0, H::inf});
     t.is("sqrt(-inf) = inf i", sqrt(ninf_w), Q{H::inf, 0, 0, 0});
     t.is("sqrt(inf i) = inf (1 + i)", sqrt(inf_x), Q{H::inf, 0, 0, H::inf});
-    t.near("sqrt(den real)", sqrt(den_w), quat<L>{0, 0, 0, std::sqrt(static_cast<L>(H::den))}, 1);
-    t.near("sqrt(-den real) = sqrt(den) i", sqrt(-den_w), quat<L>{std::sqrt(static_cast<L>(H::den)), 0, 0, 0}, 1);
+    if (daz_v<T>) {
+        t.is(fm(daz, "sqrt(den real) = sqrt(0) = 0"), sqrt(den_w), zero);
+        t.is(fm(daz, "sqrt(-den real) = sqrt(0) = 0"), sqrt(-den_w), zero);
+    } else {
+        t.near("sqrt(den real)", sqrt(den_w), quat<L>{0, 0, 0, std::sqrt(static_cast<L>(H::den))}, 1);
+        t.near("sqrt(-den real) = sqrt(den) i", sqrt(-den_w), quat<L>{std::sqrt(static_cast<L>(H::den)), 0, 0, 0}, 1);
+    }
     {
         // |q| = 2 max, angle pi/3: sqrt(2 max) (cos pi/6 + (i + j + k)/sqrt3 sin pi/6).
         const L r = std::sqrt(2.0L) * std::sqrt(static_cast<L>(H::max)), c = r / (2 * std::sqrt(3.0L));
@@ -356,8 +410,16 @@ table<T> vector_table() {
     t.all_nan("normalize(inf, nan, 0)", normalize(inf_nan));
     t.near("normalize(inf, -inf, 0)", normalize(inf_v), vec3<L>{std::sqrt(0.5L), -std::sqrt(0.5L), 0}, 1);
     t.near("normalize(max3)", normalize(max3), vec3<L>{1 / std::sqrt(3.0L), 1 / std::sqrt(3.0L), 1 / std::sqrt(3.0L)}, 1);
-    t.near("normalize(3 den, 4 den, 0)", normalize(den34), vec3<L>{0.6L, 0.8L, 0}, 2);
-    t.is("normalize(den, 0, 0)", normalize(V{H::den, 0, 0}), x);
+    if (daz_v<T>) {  // the zero vector, returned as given (its subnormal bits may stay)
+        const V n1 = normalize(den34), n2 = normalize(V{H::den, 0, 0});
+        t.that(fm(daz, "normalize(3 den, 4 den, 0) = the zero vector"), n1, "reads as 0",
+               reads_as_zero(n1.x) && reads_as_zero(n1.y) && reads_as_zero(n1.z));
+        t.that(fm(daz, "normalize(den, 0, 0) = the zero vector"), n2, "reads as 0",
+               reads_as_zero(n2.x) && reads_as_zero(n2.y) && reads_as_zero(n2.z));
+    } else {
+        t.near("normalize(3 den, 4 den, 0)", normalize(den34), vec3<L>{0.6L, 0.8L, 0}, 2);
+        t.is("normalize(den, 0, 0)", normalize(V{H::den, 0, 0}), x);
+    }
     t.is("cross(v, v) = 0 (parallel)", cross(v123, v123), zero);
     t.is("cross(v, -2v) = 0 (antiparallel)", cross(v123, T(-2) * v123), zero);
     t.is("cross(zero, v) = 0", cross(zero, v123), zero);
@@ -390,7 +452,8 @@ table<T> rotation_table() {
     t.all_nan("from_axis_angle(nan axis, 1)", from_axis_angle(nan_v, T(1)));
     t.all_nan("from_axis_angle(x, nan)", from_axis_angle(x, H::nan));
     t.all_nan("from_axis_angle(x, inf)", from_axis_angle(x, H::inf));
-    t.near("from_axis_angle(den axis, pi)", from_axis_angle(V{H::den, 0, 0}, hamilton::pi<T>), quat<L>{1, 0, 0, 0}, 1);
+    if (daz_v<T>) t.is(fm(daz, "from_axis_angle(den axis, pi) = identity (zero axis)"), from_axis_angle(V{H::den, 0, 0}, hamilton::pi<T>), one);
+    else t.near("from_axis_angle(den axis, pi)", from_axis_angle(V{H::den, 0, 0}, hamilton::pi<T>), quat<L>{1, 0, 0, 0}, 1);
     t.near("from_axis_angle(max axis, pi)", from_axis_angle(V{H::max, H::max, 0}, hamilton::pi<T>),
            quat<L>{std::sqrt(0.5L), std::sqrt(0.5L), 0, 0}, 1);
 
@@ -405,14 +468,16 @@ table<T> rotation_table() {
     t.is("rotate(zero, v) = v", rotate(zero, v123), v123);
     t.all_nan("rotate_sandwich(zero, v)", rotate_sandwich(zero, v123));
     t.near("rotate_sandwich(max4, x)", rotate_sandwich(max4, x), vec3<L>{0, 1, 0}, 8);
-    t.near("rotate_sandwich(den_q, x)", rotate_sandwich(den_q, x), vec3<L>(rotate(normalize(quat<L>(den_q)), vec3<L>{1, 0, 0})), 8);
+    if (daz_v<T>) t.all_nan(fm(daz, "rotate_sandwich(den_q, x) = NaN (zero q)"), rotate_sandwich(den_q, x));
+    else t.near("rotate_sandwich(den_q, x)", rotate_sandwich(den_q, x), vec3<L>(rotate(normalize(quat<L>(den_q)), vec3<L>{1, 0, 0})), 8);
     t.is("rotate_about(q, c, c) = c", rotate_about(z90, v123, v123), v123);
 
     t.all_nan("to_mat3(zero)", to_mat3(zero));
     t.all_nan("to_mat3(nan)", to_mat3(nan_x));
     t.all_nan("to_mat3(inf)", to_mat3(inf_w));
     t.that("to_mat3(max4) is a rotation", to_mat3(max4), "a rotation matrix", is_rotation(to_mat3(max4)));
-    t.that("to_mat3(den_q) is a rotation", to_mat3(den_q), "a rotation matrix", is_rotation(to_mat3(den_q)));
+    if (daz_v<T>) t.all_nan(fm(daz, "to_mat3(den_q) = NaN (zero q)"), to_mat3(den_q));
+    else t.that("to_mat3(den_q) is a rotation", to_mat3(den_q), "a rotation matrix", is_rotation(to_mat3(den_q)));
     t.that("to_mat3(2 z90) = to_mat3(z90)", to_mat3(z90 * T(2)), "to_mat3(z90)",
            hamilton::test::error_ulps(to_mat3(z90 * T(2)) * v123, vec3<L>(to_mat3(z90) * v123)) <= 4);
     t.all_nan("to_mat4(zero).linear()", to_mat4(zero, v123).linear());
@@ -442,7 +507,8 @@ table<T> rotation_query_table() {
     t.is("to_axis_angle(nan).angle", aa_nan.angle, H::nan);
     t.all_nan("to_axis_angle(nan).axis", aa_nan.axis);
     t.near("to_axis_angle(max4).angle = 2 pi / 3 (the scale cancels)", to_axis_angle(max4).angle, 2 * pi / 3, 2);
-    t.near("to_axis_angle(den i).angle = pi", to_axis_angle(Q{H::den, 0, 0, 0}).angle, pi, 1);
+    if (daz_v<T>) t.is(fm(daz, "to_axis_angle(den i).angle = 0 (zero q)"), to_axis_angle(Q{H::den, 0, 0, 0}).angle, T(0));
+    else t.near("to_axis_angle(den i).angle = pi", to_axis_angle(Q{H::den, 0, 0, 0}).angle, pi, 1);
 
     const M refl{V{-1, 0, 0}, y, V{0, 0, 1}}, zero_col{x, vz, V{0, 0, 1}};
     t.is("try_from_mat3(reflection)", try_from_mat3(refl), std::nullopt);
@@ -451,14 +517,15 @@ table<T> rotation_query_table() {
     t.is("try_from_mat3(inf entry)", try_from_mat3(M{V{H::inf, 0, 0}, y, V{0, 0, 1}}), std::nullopt);
     t.all_nan("from_mat3(reflection)", from_mat3(refl));
     t.all_nan("from_mat3(zero matrix)", from_mat3(M{vz, vz, vz}));
-    t.is("from_mat3(diag(max)) = identity", from_mat3(M{V{H::max, 0, 0}, V{0, H::max, 0}, V{0, 0, H::max}}), one);
-    t.is("from_mat3(diag(den)) = identity", from_mat3(M{V{H::den, 0, 0}, V{0, H::den, 0}, V{0, 0, H::den}}), one);
+    t.exact("from_mat3(diag(max)) = identity", from_mat3(M{V{H::max, 0, 0}, V{0, H::max, 0}, V{0, 0, H::max}}), one, 1);
+    if (daz_v<T>) t.all_nan(fm(daz, "from_mat3(diag(den)) = NaN (zero matrix)"), from_mat3(M{V{H::den, 0, 0}, V{0, H::den, 0}, V{0, 0, H::den}}));
+    else t.is("from_mat3(diag(den)) = identity", from_mat3(M{V{H::den, 0, 0}, V{0, H::den, 0}, V{0, 0, H::den}}), one);
 
     t.is("from_to(zero, v) = identity", from_to(vz, x), one, true);
     t.is("from_to(u, zero) = identity", from_to(x, vz), one, true);
     t.all_nan("from_to(nan, v)", from_to(nan_v, x));
-    t.is("from_to(u, 2u) = identity (parallel)", from_to(V{1, 2, 3}, V{2, 4, 6}), one);
-    t.is("from_to(x, -x) = half turn about z (x × y)", from_to(x, V{-1, 0, 0}), Q{0, 0, 1, 0});
+    t.exact("from_to(u, 2u) = identity (parallel)", from_to(V{1, 2, 3}, V{2, 4, 6}), one, 1);
+    t.exact("from_to(x, -x) = half turn about z (x × y)", from_to(x, V{-1, 0, 0}), Q{0, 0, 1, 0}, 1);
     {
         const V u{1, 2, 3}, v = T(-3) * u;  // antiparallel, not axis-aligned
         const Q q = from_to(u, v);
@@ -467,8 +534,11 @@ table<T> rotation_query_table() {
     t.near("from_to(max, max) = 60 degrees about (1, -1, 1)/sqrt3",
            from_to(V{H::max, H::max, 0}, V{0, H::max, H::max}),
            quat<L>{0.5L / std::sqrt(3.0L), -0.5L / std::sqrt(3.0L), 0.5L / std::sqrt(3.0L), std::sqrt(3.0L) / 2}, 4);
-    t.near("from_to(den x, den y) = 90 degrees about z", from_to(V{H::den, 0, 0}, V{0, H::den, 0}),
-           quat<L>{0, 0, std::sqrt(0.5L), std::sqrt(0.5L)}, 2);
+    if (daz_v<T>)
+        t.is(fm(daz, "from_to(den x, den y) = identity (zero vectors)"), from_to(V{H::den, 0, 0}, V{0, H::den, 0}), one);
+    else
+        t.near("from_to(den x, den y) = 90 degrees about z", from_to(V{H::den, 0, 0}, V{0, H::den, 0}),
+               quat<L>{0, 0, std::sqrt(0.5L), std::sqrt(0.5L)}, 2);
 
     t.is("look_rotation(zero forward) = identity", look_rotation(vz, y, look_axis::minus_z), one, true);
     t.all_nan("look_rotation(nan, up)", look_rotation(nan_v, y, look_axis::minus_z));
@@ -740,7 +810,8 @@ table<T> dualquat_table() {
     t.all_nan("translation(inf real)", translation(D{inf_w, zero}));
     t.all_nan("translation(nan real)", translation(nan_real));
     t.near("translation(2 m) = translation(m)", translation(m * T(2)), vec3<L>{1, 2, 3}, 4);
-    t.near("translation(m scaled by min)", translation(m * H::min), vec3<L>{1, 2, 3}, 4);
+    if (daz_v<T>) t.all_nan(fm(daz, "translation(m scaled by min) = NaN (the real part's subnormal products are 0)"), translation(m * H::min));
+    else t.near("translation(m scaled by min)", translation(m * H::min), vec3<L>{1, 2, 3}, 4);
     t.is("rotation(zero real) = 1", rotation(zero_real), Q{});
     // Huge translations: no overflow up to max / 8.
     const V huge{H::max / 8, 0, 0};
@@ -753,7 +824,7 @@ table<T> dualquat_table() {
     t.that("normalize(zero real) = identity", zero_real.real, "identity", normalize(zero_real) == id);
     t.that("normalize(nan real) = all NaN", nan_x, "all NaN", all_nan_dq(normalize(nan_real)));
     t.that("normalize(nan dual) = all NaN", nan_dual.dual, "all NaN", all_nan_dq(normalize(nan_dual)));
-    t.is("normalize(inf w, dual 1234).real = 1", normalize(D{inf_w, Q{1, 2, 3, 4}}).real, Q{});
+    t.exact("normalize(inf w, dual 1234).real = 1", normalize(D{inf_w, Q{1, 2, 3, 4}}).real, Q{}, 1);
     t.is("normalize(inf w, dual 1234).dual = 0", normalize(D{inf_w, Q{1, 2, 3, 4}}).dual, zero);
     const D bad{m.real * T(1e6), m.dual * T(1e6) + m.real * T(3e5)};
     t.that("normalize(1e6 m + dual along real) is unit", bad.real, "is_unit", is_unit(normalize(bad)));
@@ -777,7 +848,13 @@ table<T> dualquat_table() {
     };
     nullopt_for("try_from_mat4(nan entry)", 1, 2, H::nan);
     nullopt_for("try_from_mat4(inf translation)", 0, 3, H::inf);
-    nullopt_for("try_from_mat4(projective row)", 3, 1, H::den);
+    if (daz_v<T>) {
+        mat4<T> x = mm;
+        x(3, 1) = H::den;
+        t.that(fm(daz, "try_from_mat4(projective row den) = m (the row reads as 0 0 0 1)"), Q{}, "a value", try_from_mat4(x).has_value());
+    } else {
+        nullopt_for("try_from_mat4(projective row)", 3, 1, H::den);
+    }
     nullopt_for("try_from_mat4(bottom-right 0)", 3, 3, 0);
     nullopt_for("try_from_mat4(scale 2 in x)", 0, 0, mm(0, 0) * 2 + T(1));
     t.that("try_from_mat4(zero linear part)", Q{}, "nullopt", !try_from_mat4(mat4<T>(mat3<T>{V{}, V{}, V{}})).has_value());
@@ -800,8 +877,8 @@ table<T> dualquat_table() {
     t.that("sclerp(m, m, nan t) = all NaN", m.real, "all NaN", all_nan_dq(sclerp(m, m, H::nan)));
     t.that("sclerp(zero real, zero real, 0.5) = identity", zero, "identity", sclerp(zero_real, zero_real, T(0.5)) == id);
     t.near("sclerp(m, m, 0.5).real = m.real", sclerp(m, m, T(0.5)).real, quat<L>(m.real), 4);
-    t.near("sclerp(1, translation max/8, 0.5): half way",
-           translation(sclerp(id, from_translation(huge), T(0.5))), vec3<L>{(L)H::max / 16, 0, 0}, 1);
+    t.near(fast_math ? fm(recip, "sclerp(1, translation max/8, 0.5): half way") : std::string("sclerp(1, translation max/8, 0.5): half way"),
+           translation(sclerp(id, from_translation(huge), T(0.5))), vec3<L>{(L)H::max / 16, 0, 0}, fast_math ? 4 : 1);
     // blend: n = 0, zero and cancelling weights give the identity; NaN or infinite weights give NaN.
     const D two[2] = {m, from_translation(V{1, 0, 0})};
     const T w0[2] = {0, 0}, wc[2] = {1, -1}, wn[2] = {H::nan, 1}, wi[2] = {H::inf, 1}, wden[2] = {H::den, 0};
@@ -811,7 +888,8 @@ table<T> dualquat_table() {
     t.that("blend(m, m; 1, -1) = identity", m.real, "identity", blend(same, wc, 2) == id);
     t.that("blend(nan weight) = all NaN", m.real, "all NaN", all_nan_dq(blend(two, wn, 2)));
     t.that("blend(inf weight) = all NaN", m.real, "all NaN", all_nan_dq(blend(two, wi, 2)));
-    t.near("blend(m; subnormal weight) = m", blend(two, wden, 2).real, quat<L>(m.real), 4);
+    if (daz_v<T>) t.exact(fm(daz, "blend(m; subnormal weight) = identity (zero weights)"), blend(two, wden, 2).real, Q{}, 1);
+    else t.near("blend(m; subnormal weight) = m", blend(two, wden, 2).real, quat<L>(m.real), 4);
     // skin_points: a NaN bone moves only the vertices it influences.
     const D palette[2] = {m, nan_real};
     const bone_influence<T> inf[2] = {{{0, 0, 0, 0}, {1, 0, 0, 0}}, {{1, 0, 0, 0}, {1, 0, 0, 0}}};
@@ -820,6 +898,9 @@ table<T> dualquat_table() {
     skin_points(palette, 2, inf, in, out, 2);
     t.near("skin_points(m bone)", out[0], vec3<L>{1, 3, 3}, 4);
     t.all_nan("skin_points(nan bone)", out[1]);
+    // A bone index out of range (asserted; recorded here) reads no memory and gives an all-NaN point.
+    const bone_influence<T> stray{{0, 5, 0, 0}, {T(0.5), T(0.5), 0, 0}};
+    t.all_nan("skin_point(bone index 5 of 2) = all NaN", skin_point(palette, 2, stray, in[0]));
     return t;
 }
 
@@ -869,8 +950,11 @@ table<T> motion_estimation_table() {
          V{detail::pi<T>, 0, 0});
     t.near("to_rotation_vector(max4) = to_rotation_vector(normalize(max4))", to_rotation_vector(Q{H::max, H::max, H::max, H::max}),
            vec3<L>(to_rotation_vector(normalize(Q{1, 1, 1, 1}))), 4);
-    t.near("to_rotation_vector((den, 0, 0, 1)) = (2 den, 0, 0)", to_rotation_vector(Q{H::den, 0, 0, 1}),
-           vec3<L>{2 * static_cast<L>(H::den), 0, 0}, 0.5);
+    if (daz_v<T>)
+        t.is(fm(daz, "to_rotation_vector((den, 0, 0, 1)) = 0"), to_rotation_vector(Q{H::den, 0, 0, 1}), V{});
+    else
+        t.near("to_rotation_vector((den, 0, 0, 1)) = (2 den, 0, 0)", to_rotation_vector(Q{H::den, 0, 0, 1}),
+               vec3<L>{2 * static_cast<L>(H::den), 0, 0}, 0.5);
     t.near("to_rotation_vector((den, 0, 0, min)) = (pi, 0, 0) (w tiny, not zero)", to_rotation_vector(Q{H::min, 0, 0, H::den}),
            vec3<L>{detail::pi<L>, 0, 0}, 2);
     t.near("to_rotation_vector((inf, 0, 0, 1)) = (pi, 0, 0) (the direction's half turn)",
@@ -896,7 +980,8 @@ table<T> motion_estimation_table() {
     t.is("local_angular_velocity(a, -a, 1) = 0", local_angular_velocity(a, -a, T(1)), vzero);
     {
         const V w = world_angular_velocity(one, Q{0, 0, 1, 0}, H::den);  // a half turn in the smallest time
-        t.that("world_angular_velocity(1, k, den) overflows to inf", w, "(0, 0, +inf)", w.z == H::inf && w.x == T(0));
+        if (daz_v<T>) t.is(fm(daz, "world_angular_velocity(1, k, den) = 0 (dt = 0)"), w, V{});
+        else t.that("world_angular_velocity(1, k, den) overflows to inf", w, "(0, 0, +inf)", w.z == H::inf && w.x == T(0));
     }
 
     // rotate_towards.
@@ -925,14 +1010,15 @@ table<T> motion_estimation_table() {
         const Q qs[3] = {a, -a, zero};
         const T w_neg[3] = {1, -1, 1}, w_nan[3] = {1, H::nan, 1}, w_inf[3] = {1, H::inf, 1}, w_zero[3] = {0, 0, 0},
                 w_max[3] = {H::max, H::max, H::max}, w_den[3] = {H::den, H::den, 0};
-        t.is("average_rotation(n = 0) = identity", average_rotation(qs, nullptr, 0), one, true);
-        t.is("average_rotation(zero weights) = identity", average_rotation(qs, w_zero, 3), one, true);
+        t.exact("average_rotation(n = 0) = identity", average_rotation(qs, nullptr, 0), one, 1, true);
+        t.exact("average_rotation(zero weights) = identity", average_rotation(qs, w_zero, 3), one, 1, true);
         t.all_nan("average_rotation(negative weight)", average_rotation(qs, w_neg, 3));
         t.all_nan("average_rotation(nan weight)", average_rotation(qs, w_nan, 3));
         t.all_nan("average_rotation(inf weight)", average_rotation(qs, w_inf, 3));
         t.near("average_rotation(a, -a, 0) = canonical(a)", average_rotation(qs, nullptr, 3), quat<L>(canonical(a)), 4);
         t.near("average_rotation(weights max) = canonical(a)", average_rotation(qs, w_max, 3), quat<L>(canonical(a)), 4);
-        t.near("average_rotation(weights den) = canonical(a)", average_rotation(qs, w_den, 3), quat<L>(canonical(a)), 4);
+        if (daz_v<T>) t.exact(fm(daz, "average_rotation(weights den) = identity (zero weights)"), average_rotation(qs, w_den, 3), one, 1);
+        else t.near("average_rotation(weights den) = canonical(a)", average_rotation(qs, w_den, 3), quat<L>(canonical(a)), 4);
         const Q big[2] = {a * H::max, a};
         t.all_nan("average_rotation(|q| = 2 max: M overflows)", average_rotation(big, nullptr, 2));
         const Q with_nan[2] = {a, nan_x};
@@ -945,13 +1031,13 @@ table<T> motion_estimation_table() {
         const V av[2] = {x, y}, bv[2] = {y, V{-1, 0, 0}};
         const T w_neg[2] = {1, -1}, w_zero[2] = {0, 0};
         const alignment<T> r0 = align_vectors(av, bv, nullptr, 0);
-        t.is("align_vectors(n = 0) = identity", r0.rotation, one, true);
+        t.exact("align_vectors(n = 0) = identity", r0.rotation, one, 1, true);
         t.is("align_vectors(n = 0).rssd = 0", r0.rssd, T(0));
-        t.is("align_vectors(zero weights) = identity", align_vectors(av, bv, w_zero, 2).rotation, one, true);
+        t.exact("align_vectors(zero weights) = identity", align_vectors(av, bv, w_zero, 2).rotation, one, 1, true);
         t.all_nan("align_vectors(negative weight)", align_vectors(av, bv, w_neg, 2).rotation);
         t.is("align_vectors(negative weight).rssd = nan", align_vectors(av, bv, w_neg, 2).rssd, H::nan);
         const V zs[2] = {vzero, vzero};
-        t.is("align_vectors(zero vectors) = identity", align_vectors(zs, bv, nullptr, 2).rotation, one, true);
+        t.exact("align_vectors(zero vectors) = identity", align_vectors(zs, bv, nullptr, 2).rotation, one, 1, true);
         t.near("align_vectors(zero vectors).rssd = sqrt(sum |b|^2)", align_vectors(zs, bv, nullptr, 2).rssd,
                std::sqrt(2.0L), 1);
         const V nv[2] = {x, vnan}, iv[2] = {x, vinf};
@@ -961,14 +1047,19 @@ table<T> motion_estimation_table() {
         t.near("align_vectors(quarter turn about -z)", align_vectors(av, bv, nullptr, 2).rotation,
                quat<L>{0, 0, -std::sqrt(0.5L), std::sqrt(0.5L)}, 8);
         const V tiny[2] = {x * (4096 * H::den), y * (4096 * H::den)}, tinyb[2] = {y * (4096 * H::den), V{-1, 0, 0} * (4096 * H::den)};
-        t.is("align_vectors(subnormal vectors: products underflow) = identity", align_vectors(tiny, tinyb, nullptr, 2).rotation, one);
+        t.exact("align_vectors(subnormal vectors: products underflow) = identity", align_vectors(tiny, tinyb, nullptr, 2).rotation, one, 1);
     }
 
     // try_decompose_trs.
     {
         mat4<T> m;
-        t.that("try_decompose_trs(identity)", Q{}, "T 0, R identity, S 1",
-               try_decompose_trs(m) && try_decompose_trs(m)->rotation == one && try_decompose_trs(m)->scale == V{1, 1, 1});
+        // Exact in IEEE; within an ulp under fast math (recip: the column lengths).
+        const double exact_ulps = fast_math ? 1 : 0;
+        auto same_v = [&](const V& got, const V& want) { return test::error_ulps(got, vec3<L>(want)) <= exact_ulps; };
+        auto same_q = [&](const Q& got, const Q& want) { return test::error_ulps(got, quat<L>(want)) <= exact_ulps; };
+        t.that(fast_math ? fm(recip, "try_decompose_trs(identity)") : std::string("try_decompose_trs(identity)"), Q{},
+               "T 0, R identity, S 1",
+               try_decompose_trs(m) && same_q(try_decompose_trs(m)->rotation, one) && same_v(try_decompose_trs(m)->scale, V{1, 1, 1}));
         for (T bad : {H::nan, H::inf, -H::inf}) {
             m = mat4<T>{};
             m(0, 3) = bad;
@@ -979,12 +1070,16 @@ table<T> motion_estimation_table() {
         t.that("try_decompose_trs(m33 = -0) = nullopt", m(3, 3), "nullopt", !try_decompose_trs(m));
         m = mat4<T>{};
         m(3, 0) = H::den;
-        t.that("try_decompose_trs(bottom row den 0 0 1) = nullopt", m(3, 0), "nullopt", !try_decompose_trs(m));
+        if (daz_v<T>) t.that(fm(daz, "try_decompose_trs(bottom row den 0 0 1) = a value (reads as 0 0 0 1)"), m(3, 0), "a value", try_decompose_trs(m).has_value());
+        else t.that("try_decompose_trs(bottom row den 0 0 1) = nullopt", m(3, 0), "nullopt", !try_decompose_trs(m));
         m = mat4<T>{};
         m(0, 0) = m(1, 1) = m(2, 2) = H::den;
-        t.that("try_decompose_trs(scale den) = scale den", m(0, 0), "scale (den, den, den), R identity",
-               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::den, H::den, H::den} &&
-                   try_decompose_trs(m)->rotation == one);
+        if (daz_v<T>)
+            t.that(fm(daz, "try_decompose_trs(scale den) = nullopt (zero columns)"), m(0, 0), "nullopt", !try_decompose_trs(m));
+        else
+            t.that("try_decompose_trs(scale den) = scale den", m(0, 0), "scale (den, den, den), R identity",
+                   try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::den, H::den, H::den} &&
+                       try_decompose_trs(m)->rotation == one);
         m = mat4<T>{};
         m(0, 0) = m(1, 1) = m(2, 2) = H::max;
         t.that("try_decompose_trs(scale max) = scale max", m(0, 0), "scale (max, max, max)",
@@ -994,8 +1089,10 @@ table<T> motion_estimation_table() {
         t.that("try_decompose_trs(zero column) = nullopt", m(0, 0), "nullopt", !try_decompose_trs(m));
         m = mat4<T>{};
         m(0, 0) = T(-1);
-        t.that("try_decompose_trs(mirror x) = scale (-1, 1, 1), R identity", m(0, 0), "scale (-1, 1, 1)",
-               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{-1, 1, 1} && try_decompose_trs(m)->rotation == one);
+        t.that(fast_math ? fm(recip, "try_decompose_trs(mirror x) = scale (-1, 1, 1), R identity")
+                         : std::string("try_decompose_trs(mirror x) = scale (-1, 1, 1), R identity"),
+               m(0, 0), "scale (-1, 1, 1)",
+               try_decompose_trs(m) && same_v(try_decompose_trs(m)->scale, V{-1, 1, 1}) && same_q(try_decompose_trs(m)->rotation, one));
         t.that("try_decompose_trs(m, nan tolerance) = nullopt", m(0, 0), "nullopt", !try_decompose_trs(mat4<T>{}, H::nan));
     }
     return t;
@@ -1052,11 +1149,11 @@ table<T> review_table() {
         // Under fast math the subnormal up reads as zero (denormals-are-zero): the documented
         // parallel/zero-up answer, from_to(-Z, forward), which still looks along forward.
         t.near("look_rotation((0.6, 0.8, 0), den (1, -1, 7)): -Z -> forward", rotate(c, fwd), fu, 8);
-        if (!HAMILTON_TEST_FAST_MATH)
+        if (!daz_v<T>)
             t.near("look_rotation((0.6, 0.8, 0), den (1, -1, 7)): +Y -> up perpendicular to forward", rotate(c, y),
                    perp / length(perp), 8);
         else
-            t.is("fast math: look_rotation((0.6, 0.8, 0), den (1, -1, 7)) = from_to(-Z, forward) (DAZ)", c,
+            t.is(fm(daz, "look_rotation((0.6, 0.8, 0), den (1, -1, 7)) = from_to(-Z, forward)"), c,
                  look_rotation(f, V{}, look_axis::minus_z));
     }
 

@@ -238,10 +238,17 @@ TEMPLATE_TEST_CASE("GLM's lerp is not a rotation and its spin-count slerp forget
     CHECK(is_unit(nlerp(a, b, T(0.5)), 1));
     // glm::slerp(x, y, t, k) adds k half-turns of the 4-D arc (k full turns), but only on its acos
     // branch: for inputs within sqrt(2ε) its lerp branch ignores k.
+    // x and y 0.1 sqrt(ε) apart: their dot rounds to 1 or to 1 - ε/2 or 1 - ε, depending on how the
+    // rounded inputs' lengths (and, under FMA, the contraction of GLM's dot) fall, so take the first
+    // pair that GLM's own test puts on its lerp branch.
     rng g(8);
-    const quat<T> x = random_unit<T>(g);
-    const quat<T> y = turned(g, x, L(10) * std::sqrt((L)eps<T>) / 100);
-    REQUIRE(dot(x, y) > T(1) - eps<T>);
+    quat<T> x, y;
+    for (int tries = 0; tries < 64; ++tries) {
+        x = random_unit<T>(g);
+        y = turned(g, x, L(10) * std::sqrt((L)eps<T>) / 100);
+        if (glm::dot(to_glm(x), to_glm(y)) > T(1) - eps<T>) break;
+    }
+    REQUIRE(glm::dot(to_glm(x), to_glm(y)) > T(1) - eps<T>);
     const quat<T> spun = from_glm(glm::slerp(to_glm(x), to_glm(y), T(0.5), 1));
     CHECK(spun == from_glm(glm::slerp(to_glm(x), to_glm(y), T(0.5))));  // GLM: no spin at all
     // Right: half of (θ + π) along the arc from x through y, a quarter turn of the 4-D circle away

@@ -23,6 +23,11 @@
 // are read from the bits (detail/fp.hpp), so the documented answers survive; README "Fast math"
 // states what does not (subnormals under flush-to-zero, signed zeros, bitwise equalities). A
 // project that wants the old refusal defines HAMILTON_REFUSE_FAST_MATH.
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST)
+#define HAMILTON_DETAIL_FAST_MATH 1
+#else
+#define HAMILTON_DETAIL_FAST_MATH 0
+#endif
 #if defined(HAMILTON_REFUSE_FAST_MATH) && \
     (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__) || defined(_M_FP_FAST))
 #error "hamilton: fast math refused (HAMILTON_REFUSE_FAST_MATH is defined): it removes IEEE NaN, infinity, signed-zero and subnormal semantics (see README, 'Fast math')."

@@ -57,11 +57,12 @@ std::optional<trs<T>> try_decompose_trs(const mat4<T>& m,
     for (std::size_t c = 0; c < 3; ++c) {
         const vec3<T> col = l.column(c);
         s[c] = length(col);
-        if (!(s[c] > T(0)) || detail::is_inf(s[c])) return std::nullopt;
+        if (!detail::greater(s[c], T(0)) || detail::is_inf(s[c])) return std::nullopt;
         u[c] = normalize(col);
     }
-    if (!(detail::abs(dot(u[0], u[1])) <= tolerance_cos && detail::abs(dot(u[0], u[2])) <= tolerance_cos &&
-          detail::abs(dot(u[1], u[2])) <= tolerance_cos))
+    if (!(detail::less_equal(detail::abs(dot(u[0], u[1])), tolerance_cos) &&
+          detail::less_equal(detail::abs(dot(u[0], u[2])), tolerance_cos) &&
+          detail::less_equal(detail::abs(dot(u[1], u[2])), tolerance_cos)))
         return std::nullopt;
     if (dot(u[0], cross(u[1], u[2])) < T(0)) {
         u[0] = -u[0];

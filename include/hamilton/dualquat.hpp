@@ -252,7 +252,10 @@ inline dualquat<T> from_screw(const screw<T>& s) noexcept {
 template <class T, class S, detail::if_arithmetic<S> = 0>
 inline dualquat<T> sclerp(const dualquat<T>& a, const dualquat<T>& b, S t_any) noexcept {
     const T t = static_cast<T>(t_any);
-    if (detail::is_nan(t)) return {detail::nan_quat<T>(), detail::nan_quat<T>()};
+    // NaN is caught here rather than left to propagate: fast math may drop it on the way.
+    if (detail::is_nan(t) || detail::has_nan(a.real) || detail::has_nan(a.dual) || detail::has_nan(b.real) ||
+        detail::has_nan(b.dual))
+        return {detail::nan_quat<T>(), detail::nan_quat<T>()};
     const dualquat<T> na = normalize(a);
     dualquat<T> nb = normalize(b);
     if (dot(na.real, nb.real) < T(0)) nb = -nb;
@@ -292,14 +295,16 @@ struct bone_influence {
 
 /// The point p skinned by one vertex's influences over palette: transform_point of the blend of the
 /// four palette entries (sign-aligned to the entry of bone[0]). Every bone index must be below
-/// palette_size (asserted).
+/// palette_size (asserted); with assertions off, an index out of range reads no memory and stands
+/// for an all-NaN bone, so the point comes out NaN (as for a NaN bone).
 template <class T>
 inline vec3<T> skin_point(const dualquat<T>* palette, std::size_t palette_size, const bone_influence<T>& v,
                           const vec3<T>& p) noexcept {
     dualquat<T> dq[4];
     for (std::size_t k = 0; k < 4; ++k) {
         HAMILTON_ASSERT(v.bone[k] < palette_size);
-        dq[k] = palette[v.bone[k]];
+        dq[k] = v.bone[k] < palette_size ? palette[v.bone[k]]
+                                         : dualquat<T>{detail::nan_quat<T>(), detail::nan_quat<T>()};
     }
     return transform_point(blend(dq, v.weight, 4), p);
 }

@@ -19,10 +19,12 @@ quat<T> exp(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     const vec3<T> v = vector_part(q);
     const T theta = length(v);
-    // v̂ sin θ, formed so that no intermediate overflows or underflows.
-    const vec3<T> s = theta < T(1) ? v * detail::sinc(theta) : (v / theta) * std::sin(theta);
-    const T ew = std::exp(q.w);
-    return {detail::scale_keep_zero(s, ew), ew * std::cos(theta)};
+    // v̂ sin θ, formed so that no intermediate overflows or underflows; normalize(v) is v / θ, and
+    // stays 1 in length where fast math would turn v / θ into v · (1/θ) with 1/θ flushed to 0.
+    const T angle = detail::trig_angle(theta);
+    const vec3<T> s = theta < T(1) ? v * detail::sinc(theta) : normalize(v) * std::sin(angle);
+    const T ew = detail::exp_real(q.w);
+    return {detail::scale_keep_zero(s, ew), ew * std::cos(angle)};
 }
 
 /// The principal logarithm ln|q| + v̂ atan2(θ, w), with the vector part's length in [0, π].

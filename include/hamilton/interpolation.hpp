@@ -150,14 +150,17 @@ quat<T> integrate_local_angular_velocity(const quat<T>& unit_q, const vec3<T>& l
 /// the shortest arc: to_rotation_vector(q1 q0^-1) / dt, so |ω dt| <= π and
 /// integrate_world_angular_velocity(q0, ω, dt) ≡ q1. q1 == q0 or q1 == -q0 (the same orientation)
 /// gives exactly zero, whatever FMA contraction does to the product; dt = 0 gives the zero vector
-/// (no motion can be inferred); dt < 0 is allowed (time runs back). NaN in, NaN out. unit_q0 and
-/// unit_q1 are HAMILTON_ASSERT-checked (as slerp's); dt of any arithmetic type.
+/// (no motion can be inferred), an infinite dt the limit 0; dt < 0 is allowed (time runs back). NaN
+/// in, NaN out. unit_q0 and unit_q1 are HAMILTON_ASSERT-checked (as slerp's); dt of any arithmetic
+/// type.
 template <class T, class S, detail::if_arithmetic<S> = 0>
 vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S dt_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q0) && detail::is_unit_quat(unit_q1));
     const T dt = static_cast<T>(dt_any);
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
-    if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
+    // An infinite dt gives the limit 0 here, not from v / dt: fast math divides by a reciprocal
+    // with a Newton step, 0 · (2 - inf · 0) = NaN.
+    if (dt == T(0) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(unit_q1 * conjugate(unit_q0)) / dt;
 }
 
@@ -169,7 +172,9 @@ vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q0) && detail::is_unit_quat(unit_q1));
     const T dt = static_cast<T>(dt_any);
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
-    if (dt == T(0) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
+    // An infinite dt gives the limit 0 here, not from v / dt: fast math divides by a reciprocal
+    // with a Newton step, 0 · (2 - inf · 0) = NaN.
+    if (dt == T(0) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(conjugate(unit_q0) * unit_q1) / dt;
 }
 

@@ -166,7 +166,7 @@ inline T length(const quat<T>& q) noexcept {
     const T m = detail::max_abs(q);
     if (detail::is_inf(m)) return m;
     const T s = detail::square_scale(m);
-    return std::sqrt(length_squared(q * s)) / s;
+    return std::sqrt(length_squared(detail::scaled(q, s))) / s;
 }
 
 /// q / |q|, or nothing when q is zero or has a NaN component. A quaternion with infinite components
@@ -202,10 +202,10 @@ constexpr std::optional<quat<T>> try_inverse(const quat<T>& q) noexcept {
     if (detail::is_inf(m)) return quat<T>{T(0), T(0), T(0), T(0)};
     // q^-1 = s (s q)̄ / |s q|², with s a power of two that keeps |s q|² in range.
     const T s = detail::square_scale(m);
-    const quat<T> u = q * s;
+    const quat<T> u = detail::scaled(q, s);
     const T n = length_squared(u);
     // Divide before scaling back: s / n alone can underflow where the result does not.
-    return quat<T>{-u.x / n * s, -u.y / n * s, -u.z / n * s, u.w / n * s};
+    return detail::barrier(quat<T>{-u.x / n, -u.y / n, -u.z / n, u.w / n}) * s;
 }
 
 /// q^-1 = q̄ / |q|² (section 8). The zero quaternion and NaN give a NaN quaternion.

@@ -30,7 +30,7 @@ quat<T> from_axis_angle(const vec3<T>& axis, S angle_rad) noexcept {
     if (detail::has_nan(axis) || detail::is_nan(theta)) return detail::nan_quat<T>();
     const vec3<T> u = normalize(axis);
     if (u == vec3<T>{}) return {};
-    const T h = theta / T(2);
+    const T h = detail::trig_angle(theta / T(2));
     return {u * std::sin(h), std::cos(h)};
 }
 
@@ -199,7 +199,7 @@ quat<T> look_rotation(const vec3<T>& forward, const vec3<T>& up, look_axis axis)
     const vec3<T> u = rescale ? normalize(up) : up;
     const vec3<T> r = detail::cross_rounded(f, u);  // right for minus_z, left for plus_z (times |u|)
     const T lr = length(r);
-    if (!(lr > std::numeric_limits<T>::epsilon() * length(u))) {  // also a zero up
+    if (!detail::greater(lr, std::numeric_limits<T>::epsilon() * length(u))) {  // also a zero up
         const vec3<T> local_forward{T(0), T(0), axis == look_axis::minus_z ? T(-1) : T(1)};
         const quat<T> q = from_to(local_forward, f);
         return q.w < T(0) ? -q : q;
@@ -279,9 +279,11 @@ quat<T> from_rotation_vector(const vec3<T>& rotation_vector) noexcept {
     if (detail::has_nan(v) || detail::is_inf(detail::max_abs(v.x, v.y, v.z))) return detail::nan_quat<T>();
     const T theta = length(v);
     const T h = theta / T(2);
-    // sin(θ/2)/θ = sinc(θ/2)/2 below θ = 1 (series near 0); above, sin(θ/2) / θ has no 0/0.
-    const T k = theta < T(1) ? detail::sinc(h) / T(2) : std::sin(h) / theta;
-    return {v * k, std::cos(h)};
+    // sin(θ/2)/θ = sinc(θ/2)/2 below θ = 1 (series near 0). Above, v̂ sin(θ/2) with v̂ = normalize(v):
+    // sin(θ/2) / θ would be subnormal for a huge θ (and 0 under fast math's flush-to-zero).
+    if (theta < T(1)) return {v * (detail::sinc(h) / T(2)), std::cos(h)};
+    const T a = detail::trig_angle(h);
+    return {normalize(v) * std::sin(a), std::cos(a)};
 }
 
 /// The rotation vector angle · axis of q with the angle in [0, π] (the logarithm map; scipy's

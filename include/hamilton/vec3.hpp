@@ -108,7 +108,7 @@ inline T length(const vec3<T>& v) noexcept {
     const T m = detail::max_abs(v.x, v.y, v.z);
     if (detail::is_inf(m)) return (detail::is_nan(v.x) || detail::is_nan(v.y) || detail::is_nan(v.z)) ? m - m : m;
     const T s = detail::square_scale(m);
-    return std::sqrt(length_squared(v * s)) / s;
+    return std::sqrt(length_squared(detail::scaled(v, s))) / s;
 }
 
 /// v / |v|; the zero vector (and only it) maps to zero. Any NaN component gives all-NaN.

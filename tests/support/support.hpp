@@ -117,14 +117,23 @@ struct ulps {
     static constexpr double transcendental = 16;  // exp, log, pow, sqrt: libm calls plus a few ops
 };
 
+/// |a - b| for one component, where a NaN on one side only, or an infinity that the other side
+/// does not match, is an infinite error (std::max would otherwise drop a NaN difference), and the
+/// same infinity or NaN on both sides is no error.
+inline long double component_error(long double got, long double want) {
+    if (is_nan(got) || is_nan(want)) return is_nan(got) && is_nan(want) ? 0 : inf_v<long double>;
+    if (classify_bits(got) == fp_kind::inf || classify_bits(want) == fp_kind::inf)
+        return got == want ? 0 : inf_v<long double>;
+    return std::fabs(got - want);
+}
 /// max |a_i - b_i| / (eps * scale): the error in ulps of a stated magnitude, for results that are
 /// sums of larger terms (p q + p r, p q - q p), whose rounding is set by the terms, not the sum.
 template <class T, class R>
 double error_ulps_of(const quat<T>& got, const quat<R>& want, long double scale) {
-    const long double d = std::max({std::fabs((long double)got.x - (long double)want.x),
-                                    std::fabs((long double)got.y - (long double)want.y),
-                                    std::fabs((long double)got.z - (long double)want.z),
-                                    std::fabs((long double)got.w - (long double)want.w)});
+    const long double d = std::max({component_error((long double)got.x, (long double)want.x),
+                                    component_error((long double)got.y, (long double)want.y),
+                                    component_error((long double)got.z, (long double)want.z),
+                                    component_error((long double)got.w, (long double)want.w)});
     const long double mag = std::max(scale, (long double)std::numeric_limits<T>::min());
     return static_cast<double>(d / (mag * (long double)eps<T>));
 }
@@ -139,8 +148,10 @@ double error_ulps(const vec3<T>& got, const vec3<R>& want) {
 }
 template <class T>
 double error_ulps(T got, long double want) {
+    const long double d = component_error((long double)got, want);
+    if (d == 0) return 0;
     const long double mag = std::max(std::fabs(want), (long double)std::numeric_limits<T>::min());
-    return static_cast<double>(std::fabs((long double)got - want) / (mag * (long double)eps<T>));
+    return static_cast<double>(d / (mag * (long double)eps<T>));
 }
 
 /// A deterministic generator; every test seeds its own.

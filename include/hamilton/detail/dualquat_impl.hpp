@@ -34,9 +34,9 @@ constexpr dq_parts<T> nan_dq() noexcept {
 template <class T>
 constexpr vec3<T> dq_translation(const quat<T>& r_any, const quat<T>& d_any) noexcept {
     const T s = square_scale(max_abs(r_any));
-    const quat<T> r = r_any * s, d = d_any * s;
+    const quat<T> r = scaled(r_any, s), d = scaled(d_any, s);
     const T n = length_squared(r);
-    if (!(n > T(0)) || is_inf(n)) return nan_vec3<T>();
+    if (!greater(n, T(0)) || is_inf(n)) return nan_vec3<T>();
     const vec3<T> rv{r.x, r.y, r.z}, dv{d.x, d.y, d.z};
     const vec3<T> v = r.w * dv - d.w * rv + cross(rv, dv);
     return v * (T(2) / n);
@@ -79,9 +79,9 @@ bool dq_from_rigid(const mat4<T>& m, T tolerance, quat<T>& rotation, vec3<T>& tr
     for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t j = i; j < 3; ++j) {
             const T g = dot(a.column(i), a.column(j)) - (i == j ? T(1) : T(0));
-            if (!(abs(g) <= tolerance)) return false;
+            if (!less_equal(abs(g), tolerance)) return false;
         }
-    if (!(determinant(a) > T(0))) return false;
+    if (!greater(determinant(a), T(0))) return false;
     rotation = shepperd(a);
     translation = m.translation();
     return true;

@@ -30,7 +30,7 @@ using non_deduced_t = typename non_deduced<T>::type;
 template <class T>
 struct weight_scaling {
     T a, b;
-    constexpr T operator()(T w) const noexcept { return w * a * b; }
+    constexpr T operator()(T w) const noexcept { return barrier(w * a) * b; }  // never w · (a b): subnormal
 };
 template <class T>
 weight_scaling<T> weight_scale(const T* weights, std::size_t n) noexcept {
@@ -38,10 +38,10 @@ weight_scaling<T> weight_scale(const T* weights, std::size_t n) noexcept {
     T m(0);
     for (std::size_t i = 0; i < n; ++i) {
         const T w = weights[i];
-        if (!(w >= T(0)) || is_inf(w)) return {quiet_nan<T>(), quiet_nan<T>()};
+        if (is_nan(w) || w < T(0) || is_inf(w)) return {quiet_nan<T>(), quiet_nan<T>()};
         if (w > m) m = w;
     }
-    if (!(m > T(0))) return {T(1), T(1)};
+    if (!greater(m, T(0))) return {T(1), T(1)};
     const int e = -(std::ilogb(m) + 1);
     return {std::ldexp(T(1), e / 2), std::ldexp(T(1), e - e / 2)};
 }

@@ -96,7 +96,7 @@ euler_core<T> decompose(const quat<T>& q, int a, int b, int c, bool zero_first) 
         A = w - qb; B = qa - eps * qe; C = w + qb; D = qa + eps * qe;
     }
     const T hi = std::hypot(A, B), lo = std::hypot(C, D), n = std::hypot(hi, lo);
-    if (!(n > T(0)) || is_inf(n)) {  // zero, infinite or NaN quaternion: no rotation to decompose
+    if (!greater(n, T(0)) || is_inf(n)) {  // zero, infinite or NaN quaternion: no rotation to decompose
         const T nan = quiet_nan<T>();
         return {nan, nan, nan, false, T(1)};
     }

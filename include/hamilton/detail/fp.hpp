@@ -2,6 +2,7 @@
 // Internal: the floating-point helpers every header shares.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -101,11 +102,31 @@ constexpr bool is_finite(T v) noexcept {
 // exactly IEEE equality.
 template <class T>
 constexpr bool equal(T a, T b) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH
+    if (is_nan(a) || is_nan(b)) return false;  // a <= b may be compiled as !(a > b) there
+#endif
     return a <= b && b <= a;
 }
 template <class T>
 constexpr bool is_zero(T a) noexcept {
     return equal(a, T(0));
+}
+// a > b and a <= b as IEEE defines them, false when either is NaN, also under -ffinite-math-only,
+// where the compiler may turn !(a > b) into a <= b, which a NaN then passes (the NaN test reads the
+// bits, and only fast-math builds need it).
+template <class T>
+constexpr bool greater(T a, T b) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH
+    if (is_nan(a) || is_nan(b)) return false;
+#endif
+    return a > b;
+}
+template <class T>
+constexpr bool less_equal(T a, T b) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH
+    if (is_nan(a) || is_nan(b)) return false;
+#endif
+    return a <= b;
 }
 template <class T>
 constexpr T quiet_nan() noexcept {
@@ -122,6 +143,21 @@ constexpr T pow2(int e) noexcept {
     for (; e > 0; --e) r *= T(2);
     for (; e < 0; ++e) r /= T(2);
     return r;
+}
+
+// The angle given to sin and cos: itself, except that a long double angle of 2^62 or more is reduced
+// mod 2π (exactly, by fmod) where the compiler may inline x87 fsin/fcos (long double under fast
+// math), which leave such an angle unreduced and return it as the sine. The angle carries no
+// correct digits of direction there anyway (its ulp is at least 1/4 rad).
+template <class T>
+T trig_angle(T theta) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH && (defined(__i386__) || defined(__x86_64__))
+    if constexpr (std::numeric_limits<T>::digits == 64) {
+        constexpr T unreduced = pow2<T>(62);
+        if (abs(theta) >= unreduced) return std::fmod(theta, T(2) * pi<T>);
+    }
+#endif
+    return theta;
 }
 
 // Range guard for sums of squares. While the largest magnitude m of a set of numbers lies in
@@ -143,6 +179,35 @@ constexpr T square_scale(T m) noexcept {
     if (m > square_range<T>::limit && !is_inf(m)) return square_range<T>::down;
     if (m < T(1) / square_range<T>::limit && m > T(0)) return square_range<T>::up;
     return T(1);
+}
+
+// Hides a value from the optimizer (a store and a load), so that no algebra is done across it.
+template <class V>
+inline void opaque_store(V& v) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    __asm__("" : "+m"(v));
+#else
+    V* volatile p = &v;  // the compiler cannot know where p points, so it reloads v
+    v = *p;
+#endif
+}
+
+// v, where fast math may not reassociate across it; a no-op in IEEE builds, where no compiler may.
+// Under -fassociative-math (MSVC /fp:fast) the range guard's exact power-of-two rescaling can be
+// undone: (v s)(v s) folded into (v v)(s s), whose s² (2^∓178 for float) under- or overflows, made
+// length(max · (1, 1, 1, 1)) 0; (u / n) s folded into u (s / n) made inverse(max/2 · (1, 1, 1, 1)) 0.
+template <class V>
+constexpr V barrier(V v) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH && (defined(__GNUC__) || defined(__clang__) || (defined(_MSC_VER) && _MSC_VER >= 1925))
+    if (!__builtin_is_constant_evaluated()) opaque_store(v);
+#endif
+    return v;
+}
+
+// v · s for the range guard's power of two s, behind the barrier.
+template <class V, class T>
+constexpr V scaled(const V& v, T s) noexcept {
+    return barrier(V(v * s));
 }
 
 // True when a sum of at most four squares n lies where square_scale() of its largest magnitude m

@@ -41,6 +41,20 @@ vec3<T> scale_keep_zero(const vec3<T>& v, T s) noexcept {
 template <class T>
 inline constexpr T ln2 = static_cast<T>(0.693147180559945309417232121458176568L);
 
+// e^w with its limits stated rather than left to the library: +inf above ln(max), 0 below the
+// smallest subnormal's log (and for -inf). Under -ffast-math g++ inlines long double exp as x87 code
+// that gives NaN for an infinite or huge |w|.
+template <class T>
+T exp_real(T w) noexcept {
+    using lim = std::numeric_limits<T>;
+    constexpr T top = static_cast<T>(lim::max_exponent) * ln2<T>;                         // > ln(max)
+    constexpr T bottom = static_cast<T>(lim::min_exponent - lim::digits - 1) * ln2<T>;  // < ln(denorm_min)
+    if (w > top) return lim::infinity();  // +inf too
+    if (w < bottom) return T(0);          // -inf too
+    return std::exp(w);
+}
+
+
 // |q| = 2^e |u| with u = 2^-e q, an exact rescaling and |u| in [1, 4). Where |q| lies outside the
 // safe square range it is not usable as a T in ln|q| or |q|^t: rounded into the denormals it has
 // lost digits (|dmin (1 + i)| rounds to dmin), or it overflows (|max (1 + i)|). Finite, nonzero q.
@@ -122,7 +136,7 @@ quat<T> pow_core(const quat<T>& q, T t) noexcept {
     // t ln|q| first and exponentiating it loses |t ln|q|| ulps (35 ulps at |q| = 1e30, t = ½).
     const T mag = length_pow(q, t);
     const T phi = std::atan2(theta, q.w);
-    const T tphi = product_mod(t, phi, T(2) * pi<T>);
+    const T tphi = trig_angle(product_mod(t, phi, T(2) * pi<T>));
     const vec3<T> axis = theta > T(0) ? normalize(v) : vec3<T>{q.w < T(0) ? T(1) : T(0), T(0), T(0)};
     return {scale_keep_zero(axis * std::sin(tphi), mag), mag * std::cos(tphi)};
 }

@@ -47,7 +47,7 @@ std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
         auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : T(0); };
         return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
     }
-    const quat<T> u = q * square_scale(m);
+    const quat<T> u = scaled(q, square_scale(m));
     const T len = std::sqrt(length_squared(u));
     return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
 }

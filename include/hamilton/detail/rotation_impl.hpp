@@ -88,7 +88,7 @@ HAMILTON_DETAIL_COLD constexpr rotation_scale<T> to_mat3_scale(const quat<T>& q)
     const T n = length_squared(q);
     if (squares_in_range(n)) return {T(1), T(2) / n};
     const T k = square_scale(max_abs(q));
-    const T nk = length_squared(q * k);
+    const T nk = length_squared(scaled(q, k));
     return {k, (is_zero(nk) || is_inf(nk)) ? quiet_nan<T>() : T(2) / nk};
 }
 }  // namespace detail

@@ -26,12 +26,18 @@ using if_all_arithmetic = std::enable_if_t<(std::is_arithmetic_v<S> && ...), int
 // each product of two unit quaternions adds at most about 8 ε (four-term dot products), and rounding
 // to float adds about 2 ε; 64 ε covers normalize() followed by several products with a margin of 2.
 // A real mistake (an unnormalized axis-angle, a scaled, zero or infinite quaternion) is off by far
-// more. NaN passes: NaN in gives the documented NaN out.
+// more. NaN passes: NaN in gives the documented NaN out. The NaN test reads the bits, so it holds
+// under -ffinite-math-only too, where !(NaN > tol) may be folded the other way.
 template <class T>
 inline constexpr T unit_tolerance = T(64) * static_cast<T>(std::numeric_limits<float>::epsilon());
 
+// Defined in fp.hpp, which includes this header through constants.hpp.
+template <class T>
+constexpr bool is_nan(T v) noexcept;
+
 template <class T>
 constexpr bool unit_norm(T n) noexcept {
+    if (is_nan(n)) return true;
     const T d = n - T(1);
     return !(d > unit_tolerance<T> || -d > unit_tolerance<T>);
 }

@@ -98,7 +98,7 @@ vec3<T> normalize_guarded(const vec3<T>& v) noexcept {
         auto unit = [](T c) { return is_inf(c) ? std::copysign(T(1), c) : c - c; };
         return normalize_guarded(vec3<T>{unit(v.x), unit(v.y), unit(v.z)});
     }
-    const vec3<T> u = v * square_scale(m);
+    const vec3<T> u = scaled(v, square_scale(m));
     return u / std::sqrt(length_squared(u));
 }
 }  // namespace detail
