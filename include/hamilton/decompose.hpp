@@ -50,7 +50,9 @@ std::optional<trs<T>> try_decompose_trs(const mat4<T>& m,
     const T tolerance_cos = static_cast<T>(tolerance_cos_any);
     for (T e : m.data)
         if (detail::is_nan(e) || detail::is_inf(e)) return std::nullopt;
-    if (m(3, 0) != T(0) || m(3, 1) != T(0) || m(3, 2) != T(0) || m(3, 3) != T(1)) return std::nullopt;
+    if (!detail::equal(m(3, 0), T(0)) || !detail::equal(m(3, 1), T(0)) || !detail::equal(m(3, 2), T(0)) ||
+        !detail::equal(m(3, 3), T(1)))
+        return std::nullopt;
     const mat3<T> l = m.linear();
     vec3<T> u[3];
     T s[3];

@@ -160,7 +160,7 @@ vec3<T> world_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
     // An infinite dt gives the limit 0 here, not from v / dt: fast math divides by a reciprocal
     // with a Newton step, 0 · (2 - inf · 0) = NaN.
-    if (dt == T(0) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
+    if (detail::is_zero(dt) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(unit_q1 * conjugate(unit_q0)) / dt;
 }
 
@@ -174,7 +174,7 @@ vec3<T> local_angular_velocity(const quat<T>& unit_q0, const quat<T>& unit_q1, S
     if (detail::has_nan(unit_q0) || detail::has_nan(unit_q1) || detail::is_nan(dt)) return detail::nan_vec3<T>();
     // An infinite dt gives the limit 0 here, not from v / dt: fast math divides by a reciprocal
     // with a Newton step, 0 · (2 - inf · 0) = NaN.
-    if (dt == T(0) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
+    if (detail::is_zero(dt) || detail::is_inf(dt) || unit_q1 == unit_q0 || unit_q1 == -unit_q0) return {};
     return to_rotation_vector(conjugate(unit_q0) * unit_q1) / dt;
 }
 
@@ -191,7 +191,7 @@ quat<T> rotate_towards(const quat<T>& unit_from, const quat<T>& unit_to, S max_a
     if (detail::has_nan(unit_from) || detail::has_nan(unit_to) || detail::is_nan(max_angle_rad))
         return detail::nan_quat<T>();
     const T angle = angle_between(unit_from, unit_to);
-    if (angle <= max_angle_rad || angle == T(0)) return unit_to;
+    if (angle <= max_angle_rad || detail::is_zero(angle)) return unit_to;
     if (max_angle_rad >= T(0)) return slerp(unit_from, unit_to, max_angle_rad / angle);
     const T away = angle - max_angle_rad;  // the angle from `to` wanted, > angle
     return slerp(unit_from, unit_to, T(1) - (away < detail::pi<T> ? away : detail::pi<T>) / angle);

@@ -265,7 +265,7 @@ constexpr quat<T> canonical(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_quat<T>();
     if (q.w > T(0)) return q;
     if (q.w < T(0)) return -q;
-    const T first = q.x != T(0) ? q.x : q.y != T(0) ? q.y : q.z;
+    const T first = !detail::is_zero(q.x) ? q.x : !detail::is_zero(q.y) ? q.y : q.z;
     return first < T(0) ? -q : q;
 }
 
@@ -301,7 +301,7 @@ vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
     const quat<T> qs = c * detail::square_scale(detail::max_abs(c));
     const vec3<T> v{qs.x, qs.y, qs.z};
     const T s = length(v);
-    if (s == T(0)) return {};
+    if (detail::is_zero(s)) return {};
     // atan2(s, w) / s = (1 - (s/w)² / 3 + ...) / w: the correction is below ε once s/w < 2^(-digits/2).
     const T k = s < qs.w * detail::pow2<T>(-std::numeric_limits<T>::digits / 2) ? T(2) / qs.w
                                                                                  : T(2) * std::atan2(s, qs.w) / s;

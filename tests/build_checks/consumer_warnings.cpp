@@ -10,6 +10,7 @@
 #include <hamilton/iostream.hpp>
 #include <hamilton/random.hpp>
 #include <hamilton/glm.hpp>
+#include <hamilton/format.hpp>
 
 #include <cstddef>
 #include <optional>
@@ -71,6 +72,40 @@ T use_all(std::mt19937& gen) {
            real_part(nlerp_no_flip(a, b, T(0.5))) + real_part(squad_tangent(a, b, id)) +
            real_part(squad(a, b, id, a, T(0.25))) + real_part(integrate_world_angular_velocity(a, u, T(0.01))) +
            real_part(integrate_local_angular_velocity(a, u, T(0.01))) + real_part(random_rotation<T>(gen));
+    // interpolation.hpp and rotation.hpp: rotation vectors, angular velocity, the rotation spline.
+    const quat<T> keys[3] = {id, normalize(a), normalize(b)};
+    const T times[3] = {T(0), T(1), T(2)};
+    acc += real_part(canonical(a)) + to_rotation_vector(a).x + real_part(from_rotation_vector(u)) +
+           world_angular_velocity(id, normalize(a), T(0.5)).y + local_angular_velocity(id, normalize(a), T(0.5)).z +
+           real_part(rotate_towards(id, normalize(a), T(0.1))) + real_part(rotation_spline(keys, times, 3, T(0.5))) +
+           real_part(rotation_spline_segment(keys[0], T(0), keys[1], T(1), keys[2], T(2), id, T(3), T(0.5)));
+    acc += pi<T> + radians(T(90)) + degrees(T(1));
+    // dualquat.hpp
+    const dualquat<T> dq = from_rotation_translation(normalize(a), u), dt = from_translation(v), dq0{};
+    const dualquat<T> dsum = dq * dt;
+    acc += real_part(dsum.real) + real_part(rotation(dq)) + translation(dq).x + real_part(quaternion_conjugate(dq).dual) +
+           real_part(dual_conjugate(dq).dual) + real_part(combined_conjugate(dq).dual) + (is_unit(dq) ? T(1) : T(0)) +
+           real_part(normalize(dq).real) + transform_point(dq, u).y + to_mat4(dq)(0, 3) +
+           real_part(try_from_mat4(to_mat4(dq)).value_or(dq0).real) + real_part(from_mat4(to_mat4(dq)).real) +
+           to_screw(dq).angle + real_part(from_screw(to_screw(dq)).real) + real_part(sclerp(dq, dt, T(0.5)).real) +
+           (dq == dt ? T(1) : T(0)) + (dq != dt ? T(1) : T(0));
+    const dualquat<T> palette[2] = {dq, dt};
+    const T bw[2] = {T(0.5), T(0.5)};
+    bone_influence<T> bones[2] = {};
+    bones[1].bone[0] = 1;
+    bones[0].weight[0] = bones[1].weight[0] = T(1);
+    const vec3<T> skin_in[2] = {u, v};
+    vec3<T> skin_out[2] = {};
+    skin_points(palette, 2, bones, skin_in, skin_out, 2);
+    acc += real_part(blend(palette, bw, 2).real) + skin_point(palette, 2, bones[0], u).x + skin_out[1].z;
+    // estimation.hpp and decompose.hpp
+    const quat<T> samples[2] = {normalize(a), normalize(b)};
+    const vec3<T> va[2] = {u, v}, vb[2] = {v, u};
+    const alignment<T> al = align_vectors(va, vb, bw, 2);
+    acc += real_part(average_rotation(samples, bw, 2)) + real_part(average_rotation(samples, nullptr, 2)) +
+           real_part(al.rotation) + al.rssd;
+    const std::optional<trs<T>> parts = try_decompose_trs(to_mat4(normalize(a), u));
+    acc += parts ? parts->scale.x + to_mat4(*parts)(1, 3) : T(0);
     // frames.hpp
     const coordinate_system from = coordinate_systems::unity, to = coordinate_systems::blender;
     acc += (is_valid(from) ? T(1) : T(0)) + T(orientation_sign(to)) +
@@ -89,6 +124,32 @@ T use_all(std::mt19937& gen) {
     rotate_about(a, u, xs, ys, zs, ox, oy, oz, 20);
     rotate(qs, pts, out, 20);
     acc += out[3].x + ox[5];
+    // batch.hpp: the animation and skinning kernels, AoS and SoA.
+    quat<T> qa[20] = {}, qb[20] = {}, qo[20] = {};
+    T ts[20] = {}, s1[20] = {}, qx[20] = {}, qy[20] = {}, qz[20] = {}, qw[20] = {}, rows[12 * 20] = {};
+    vec3<T> s3[20] = {};
+    mat4<T> mats[20] = {};
+    const quat_arrays<T> soa{qx, qy, qz, qw}, soa_out{ox, oy, oz, qw};
+    normalize(qa, qo, 20);
+    compose(qa, qb, qo, 20);
+    nlerp(qa, qb, T(0.5), qo, 20);
+    nlerp(qa, qb, ts, qo, 20);
+    slerp(qa, qb, T(0.5), qo, 20);
+    slerp(qa, qb, ts, qo, 20);
+    normalize(soa, soa_out, 20);
+    compose(soa, soa, soa_out, 20);
+    nlerp(soa, soa, T(0.5), soa_out, 20);
+    nlerp(soa, soa, ts, soa_out, 20);
+    slerp(soa, soa, T(0.5), soa_out, 20);
+    slerp(soa, soa, ts, soa_out, 20);
+    rotate(soa, xs, ys, zs, ox, oy, oz, 20);
+    to_mat4(qa, pts, mats, 20);
+    to_mat4(qa, pts, s1, mats, 20);
+    to_mat4(qa, pts, s3, mats, 20);
+    to_rows3x4(qa, pts, rows, 20);
+    to_rows3x4(qa, pts, s1, rows, 20);
+    to_rows3x4(qa, pts, s3, rows, 20);
+    acc += qo[1].w + mats[2](0, 0) + rows[5] + ox[1];
     // io.hpp
     char buf[max_chars<T>];
     const std::to_chars_result w = to_chars(buf, buf + sizeof buf, a);
@@ -97,6 +158,10 @@ T use_all(std::mt19937& gen) {
     const parse_result<T> ps = from_string<T>("1 + 2i - 3.5k");
     acc += real_part(back) + (rd ? T(1) : T(0)) + T(rd.ptr - buf) + ps.value.value_or(id).w + T(ps.offset) +
            T(describe(ps.ec).size()) + T(to_string(a).size());
+#if HAMILTON_HAS_FORMAT
+    // format.hpp (C++20 with <format>: clang-19 and libc++ in CI).
+    acc += T(std::format("{}", a).size()) + T(std::format("{:.3f}", a).size());
+#endif
     std::stringstream ss;
     ss << a;
     ss >> back;

@@ -51,7 +51,7 @@ template <class T>
 dq_parts<T> dq_normalize_guarded(const quat<T>& r, const quat<T>& d) noexcept {
     if (has_nan(r) || has_nan(d)) return nan_dq<T>();
     const T len = length(r);
-    if (len == T(0)) return {quat<T>{}, quat<T>{T(0), T(0), T(0), T(0)}};
+    if (is_zero(len)) return {quat<T>{}, quat<T>{T(0), T(0), T(0), T(0)}};
     const quat<T> ru = normalize(r);
     const quat<T> du = is_inf(len) ? d * T(0) : d / len;
     return {ru, du - ru * dot(ru, du)};
@@ -74,7 +74,9 @@ template <class T>
 bool dq_from_rigid(const mat4<T>& m, T tolerance, quat<T>& rotation, vec3<T>& translation) noexcept {
     for (T e : m.data)
         if (is_nan(e) || is_inf(e)) return false;
-    if (m(3, 0) != T(0) || m(3, 1) != T(0) || m(3, 2) != T(0) || m(3, 3) != T(1)) return false;
+    if (!equal(m(3, 0), T(0)) || !equal(m(3, 1), T(0)) || !equal(m(3, 2), T(0)) ||
+        !equal(m(3, 3), T(1)))
+        return false;
     const mat3<T> a = m.linear();
     for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t j = i; j < 3; ++j) {
@@ -101,9 +103,9 @@ Screw dq_to_screw(const quat<T>& r_in, const quat<T>& d_in) noexcept {
     const vec3<T> t = dq_translation(r, d);
     const vec3<T> rv{r.x, r.y, r.z};
     const T s = length(rv);
-    if (s == T(0)) {
+    if (is_zero(s)) {
         const T lt = length(t);
-        if (lt == T(0)) return {vec3<T>{T(1), T(0), T(0)}, T(0), T(0), vec3<T>{}};
+        if (is_zero(lt)) return {vec3<T>{T(1), T(0), T(0)}, T(0), T(0), vec3<T>{}};
         return {t / lt, T(0), lt, vec3<T>{}};
     }
     const vec3<T> l = rv / s;
@@ -135,7 +137,7 @@ template <class T>
 dq_parts<T> dq_screw_power(const quat<T>& r, const quat<T>& d, T t) noexcept {
     const vec3<T> rv{r.x, r.y, r.z}, dv{d.x, d.y, d.z};
     const T s = length(rv);
-    if (s == T(0)) return {quat<T>{}, d * t};
+    if (is_zero(s)) return {quat<T>{}, d * t};
     const T phi = std::atan2(s, r.w);
     const T sn = std::sin(t * phi), cs = std::cos(t * phi);
     const T rho = sn / s;

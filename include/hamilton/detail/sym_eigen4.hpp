@@ -58,7 +58,7 @@ sym_eigen4_result<T> sym_eigen4(const T (&a_in)[4][4]) noexcept {
         for (std::size_t p = 0; p < 3; ++p)
             for (std::size_t q = p + 1; q < 4; ++q) {
                 const T apq = a[p][q];
-                if (apq == T(0)) continue;
+                if (is_zero(apq)) continue;
                 if (abs(apq) <= half_eps * abs(a[p][p]) && abs(apq) <= half_eps * abs(a[q][q])) {
                     a[p][q] = a[q][p] = T(0);
                     continue;
