@@ -5,7 +5,7 @@ include(CheckCXXSourceCompiles)
 include(CMakePushCheckState)
 
 # __float128 and libquadmath give the long double rows a wider reference. Declared by hand in
-# reference.hpp (clang++ cannot see GCC's <quadmath.h>), so the check links the same way.
+# tests/support/reference.hpp (clang++ cannot see GCC's <quadmath.h>), so the check links the same way.
 cmake_push_check_state(RESET)
 set(CMAKE_REQUIRED_LIBRARIES quadmath)
 check_cxx_source_compiles([=[

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The accuracy tool: measures the largest error of every public hamilton function, for float, double
-// and long double, against a wider reference (reference.hpp), over named input domains, and fails
-// if any measurement exceeds the bound promised in the table `bounds` below (the one place bounds
-// live). It prints the Markdown table that docs/accuracy.md carries.
+// and long double, against a wider reference (tests/support/reference.hpp, shared with the tests),
+// over named input domains, and fails if any measurement exceeds the bound promised in the table
+// `bounds` below (the one place bounds live). It prints the Markdown table that docs/accuracy.md carries.
 //
 //   accuracy              quick mode (CTest): a few thousand samples per cell
 //   accuracy --full       a million samples per cell (minutes); regenerates docs/accuracy.md
@@ -35,9 +35,10 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/interpolation.hpp>
 
-#include "reference.hpp"
+#include "../support/reference.hpp"
 
 namespace hamilton::accuracy {
+using namespace hamilton::ref_math;
 namespace {
 
 // ---------------------------------------------------------------------------------------------

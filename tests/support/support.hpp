@@ -24,6 +24,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "reference.hpp"
+
 // Builds whose floating point differs from IEEE-754 round-to-nearest without contraction: a test whose
 // claim cannot hold there names the build and states what it expects instead
 // (HAMILTON_TEST_FAST_MATH ? fast-math expectation : IEEE expectation). Detected from the compiler's
@@ -182,66 +184,32 @@ quat<long double> ref(const quat<T>& q) { return quat<long double>(q); }
 template <class T>
 vec3<long double> ref(const vec3<T>& v) { return vec3<long double>(v); }
 
-/// An independent long double reference: the textbook closed forms, written in the document's
-/// a + bi + cj + dk notation and in polar form (r, φ, n̂), not hamilton's algorithms. long double's
-/// range holds the squares of every finite float and double, so none of these rescale.
+/// The long double reference on quat<long double>: thin adapters over reference.hpp (the one
+/// reference of the tests and the accuracy tool; textbook closed forms, not hamilton's algorithms).
+/// long double's range holds the squares of every finite float and double.
 namespace reference {
 using L = long double;
 using lquat = quat<L>;
-/// Section 7's product formula, term by term as the document writes it.
-inline lquat mul(const lquat& p, const lquat& q) {
-    const L a = p.w, b = p.x, c = p.y, d = p.z, a2 = q.w, b2 = q.x, c2 = q.y, d2 = q.z;
-    return {a * b2 + b * a2 + c * d2 - d * c2, a * c2 + c * a2 - b * d2 + d * b2,
-            a * d2 + d * a2 + b * c2 - c * b2, a * a2 - b * b2 - c * c2 - d * d2};
-}
-inline L norm2(const lquat& q) { return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z; }
-inline L abs(const lquat& q) { return std::sqrt(norm2(q)); }
-inline L vabs(const lquat& q) { return std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z); }
+namespace adapt {
+inline ref_math::rq<L> in(const lquat& q) { return ref_math::widen<L>(q); }
+inline lquat out(const ref_math::rq<L>& q) { return {q.x, q.y, q.z, q.w}; }
+}  // namespace adapt
+/// Section 7's product formula.
+inline lquat mul(const lquat& p, const lquat& q) { return adapt::out(adapt::in(p) * adapt::in(q)); }
+/// |q|² = q q̄, |q|, and the length of the vector part.
+inline L norm2(const lquat& q) { return ref_math::dot(adapt::in(q), adapt::in(q)); }
+inline L abs(const lquat& q) { return ref_math::length(adapt::in(q)); }
+inline L vabs(const lquat& q) { return ref_math::length(ref_math::vector(adapt::in(q))); }
 /// Section 8: q̄ / (q q̄).
-inline lquat inv(const lquat& q) {
-    const L n = norm2(q);
-    return {-q.x / n, -q.y / n, -q.z / n, q.w / n};
-}
+inline lquat inv(const lquat& q) { return adapt::out(ref_math::inverse(adapt::in(q))); }
 /// r^t (cos tφ + n̂ sin tφ), φ = atan2(|v|, w), n̂ = v / |v| (i for a negative real).
-inline lquat polar_pow(const lquat& q, L t) {
-    const L r = abs(q), th = vabs(q), phi = std::atan2(th, q.w), m = std::pow(r, t);
-    const L s = m * std::sin(t * phi);
-    if (th == 0) return {q.w < 0 ? s : L(0), 0, 0, m * std::cos(t * phi)};
-    return {q.x / th * s, q.y / th * s, q.z / th * s, m * std::cos(t * phi)};
-}
-/// The root with positive real part, √r (cos φ/2 + n̂ sin φ/2); √r i for a negative real. For w < 0
-/// it uses ψ = π − φ = atan2(|v|, −w): cos φ/2 = sin ψ/2 then keeps its relative accuracy when tiny.
-inline lquat sqrt(const lquat& q) {
-    const L r = abs(q), th = vabs(q), m = std::sqrt(r);
-    if (th == 0) return q.w < 0 ? lquat{m, 0, 0, 0} : lquat{0, 0, 0, m};
-    L c, s;
-    if (q.w >= 0) {
-        const L phi = std::atan2(th, q.w);
-        c = std::cos(phi / 2), s = std::sin(phi / 2);
-    } else {
-        const L psi = std::atan2(th, -q.w);
-        c = std::sin(psi / 2), s = std::cos(psi / 2);
-    }
-    return {q.x / th * m * s, q.y / th * m * s, q.z / th * m * s, m * c};
-}
+inline lquat polar_pow(const lquat& q, L t) { return adapt::out(ref_math::pow(adapt::in(q), t)); }
+/// The root with positive real part; √r i for a negative real.
+inline lquat sqrt(const lquat& q) { return adapt::out(ref_math::sqrt(adapt::in(q))); }
 /// e^w (cos |v| + v / |v| sin |v|).
-inline lquat exp(const lquat& q) {
-    const L th = vabs(q), e = std::exp(q.w);
-    if (th == 0) return {0, 0, 0, e};
-    return {e * std::sin(th) * q.x / th, e * std::sin(th) * q.y / th, e * std::sin(th) * q.z / th,
-            e * std::cos(th)};
-}
+inline lquat exp(const lquat& q) { return adapt::out(ref_math::exp(adapt::in(q))); }
 /// ln r + n̂ φ; ln r + πi for a negative real.
-inline lquat log(const lquat& q) {
-    // ln r = ½ log1p(r² - 1) near r = 1, with r² - 1 = (w - 1)(w + 1) + |v|² free of cancellation,
-    // so the reference resolves the tiny real part of the log of a unit quaternion.
-    const L n = norm2(q), th = vabs(q), phi = std::atan2(th, q.w);
-    const L lr = (n > 0.5L && n < 2)
-                     ? std::log1p((q.w - 1) * (q.w + 1) + (q.x * q.x + q.y * q.y + q.z * q.z)) / 2
-                     : std::log(abs(q));
-    if (th == 0) return {q.w < 0 ? phi : L(0), 0, 0, lr};
-    return {q.x / th * phi, q.y / th * phi, q.z / th * phi, lr};
-}
+inline lquat log(const lquat& q) { return adapt::out(ref_math::log(adapt::in(q))); }
 }  // namespace reference
 
 /// The GLM bridge is hamilton/glm.hpp's (named fields, never GLM's w-first constructor), for

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The accuracy tool's reference arithmetic: every public function written again, straightforwardly,
-// in a wider type R, from the same (exactly representable) inputs. R is long double for float and
-// double inputs and __float128 (libquadmath) for long double inputs where the compiler has it.
-// The formulas are the textbook ones, chosen only to be well conditioned in R: the extra bits of R
-// (11 over double, 49 over long double) make R's own rounding negligible next to an ulp of T.
+// The one reference arithmetic of the tests and the accuracy tool: every public function written
+// again, straightforwardly, in a wider type R, from the same (exactly representable) inputs. R is
+// long double for float and double inputs and __float128 (libquadmath, HAMILTON_ACCURACY_QUAD=1) for
+// long double inputs where the compiler has it. The formulas are the textbook closed forms (the
+// document's product formula, polar forms), not hamilton's algorithms, chosen only to be well
+// conditioned in R: the extra bits of R (11 over double, 49 over long double) make R's own rounding
+// negligible next to an ulp of T. Lengths are scaled by a power of two, which is exact, so no square
+// leaves R's range and, where none would, the result is that of the unscaled formula.
+// The tests call it on quat<long double> through thin adapters (support.hpp, namespace reference).
 #pragma once
 
 #include <cmath>
@@ -25,10 +29,12 @@ __float128 log1pq(__float128);
 __float128 fabsq(__float128);
 __float128 powq(__float128, __float128);
 __float128 asinq(__float128);
+__float128 frexpq(__float128, int*);
+__float128 ldexpq(__float128, int);
 }
 #endif
 
-namespace hamilton::accuracy {
+namespace hamilton::ref_math {
 
 #if HAMILTON_ACCURACY_QUAD
 using wide = __float128;
@@ -50,8 +56,11 @@ inline long double r_atan2(long double y, long double x) { return std::atan2(y, 
 inline long double r_exp(long double x) { return std::exp(x); }
 inline long double r_log(long double x) { return std::log(x); }
 inline long double r_log1p(long double x) { return std::log1p(x); }
+inline long double r_pow(long double x, long double y) { return std::pow(x, y); }
 inline long double r_abs(long double x) { return std::fabs(x); }
 inline long double r_asin(long double x) { return std::asin(x); }
+inline long double r_frexp(long double x, int* e) { return std::frexp(x, e); }
+inline long double r_ldexp(long double x, int e) { return std::ldexp(x, e); }
 #if HAMILTON_ACCURACY_QUAD
 inline __float128 r_sqrt(__float128 x) { return sqrtq(x); }
 inline __float128 r_sin(__float128 x) { return sinq(x); }
@@ -60,8 +69,11 @@ inline __float128 r_atan2(__float128 y, __float128 x) { return atan2q(y, x); }
 inline __float128 r_exp(__float128 x) { return expq(x); }
 inline __float128 r_log(__float128 x) { return logq(x); }
 inline __float128 r_log1p(__float128 x) { return log1pq(x); }
+inline __float128 r_pow(__float128 x, __float128 y) { return powq(x, y); }
 inline __float128 r_abs(__float128 x) { return fabsq(x); }
 inline __float128 r_asin(__float128 x) { return asinq(x); }
+inline __float128 r_frexp(__float128 x, int* e) { return frexpq(x, e); }
+inline __float128 r_ldexp(__float128 x, int e) { return ldexpq(x, e); }
 #endif
 template <class R>
 R r_pi() {
@@ -103,13 +115,13 @@ template <class R> rv<R> cross(rv<R> a, rv<R> b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <class R> R max_abs(rv<R> v) { return r_max(r_abs(v.x), r_max(r_abs(v.y), r_abs(v.z))); }
-/// |v|, scaled by the largest component so no square leaves R's range.
-template <class R> R length(rv<R> v) {
-    const R m = max_abs(v);
-    if (m == R(0)) return R(0);
-    const rv<R> u = v * (R(1) / m);
-    return r_sqrt(dot(u, u)) * m;
+/// The exponent k of m = f 2^k, f in [0.5, 1): dividing by 2^k (ldexp, exact) brings m near 1.
+template <class R> int scale_exponent(R m) {
+    int k = 0;
+    r_frexp(m, &k);
+    return k;
 }
+
 
 template <class R> rq<R> operator+(rq<R> a, rq<R> b) { return {a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w}; }
 template <class R> rq<R> operator-(rq<R> a, rq<R> b) { return {a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w}; }
@@ -123,17 +135,26 @@ template <class R> rq<R> make(rv<R> v, R w) { return {v.x, v.y, v.z, w}; }
 template <class R> R dot(rq<R> a, rq<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 template <class R> rq<R> conjugate(rq<R> q) { return {-q.x, -q.y, -q.z, q.w}; }
 template <class R> R max_abs(rq<R> q) { return r_max(max_abs(vector(q)), r_abs(q.w)); }
+template <class R> rq<R> ldexp(rq<R> q, int k) {
+    return {r_ldexp(q.x, k), r_ldexp(q.y, k), r_ldexp(q.z, k), r_ldexp(q.w, k)};
+}
+template <class R> rq<R> operator/(rq<R> q, R s) { return {q.x / s, q.y / s, q.z / s, q.w / s}; }
+/// |q| = √(w² + x² + y² + z²), on q / 2^k so no square leaves R's range (the scaling is exact).
 template <class R> R length(rq<R> q) {
     const R m = max_abs(q);
     if (m == R(0)) return R(0);
-    const rq<R> u = q * (R(1) / m);
-    return r_sqrt(dot(u, u)) * m;
+    const int k = scale_exponent(m);
+    const rq<R> u = ldexp(q, -k);
+    return r_ldexp(r_sqrt(dot(u, u)), k);
 }
+/// |v|, the same (the zero fourth term adds exactly nothing).
+template <class R> R length(rv<R> v) { return length(make(v, R(0))); }
 template <class R> rq<R> normalize(rq<R> q) { return q * (R(1) / length(q)); }
-/// q̄ / |q|², as (q̄ / |q|) / |q| so nothing overflows.
+/// Section 8: q̄ / (q q̄), one division per component, on q / 2^k: q̄ / |q|² = (ū / |u|²) / 2^k.
 template <class R> rq<R> inverse(rq<R> q) {
-    const R n = length(q);
-    return conjugate(q) * (R(1) / n) * (R(1) / n);
+    const int k = scale_exponent(max_abs(q));
+    const rq<R> u = ldexp(q, -k);
+    return ldexp(conjugate(u) / dot(u, u), -k);
 }
 
 /// e^w (cos θ + v̂ sin θ).
@@ -161,16 +182,32 @@ template <class R> rq<R> log(rq<R> q) {
     if (theta == R(0)) return {q.w < R(0) ? r_pi<R>() : R(0), R(0), R(0), re};
     return make(v * (r_atan2(theta, q.w) / theta), re);
 }
-template <class R> rq<R> pow(rq<R> q, R t) { return exp(log(q) * t); }
-/// The polar form √|q| (cos(φ/2) + v̂ sin(φ/2)), φ = atan2(|v|, w); the root +√r i for q = -r.
+/// The polar form |q|^t (cos tφ + v̂ sin tφ), φ = atan2(|v|, w), v̂ = i for a negative real. (Not
+/// exp(t log q): the rounding of t ln|q| would grow with it.)
+template <class R> rq<R> pow(rq<R> q, R t) {
+    const rv<R> v = vector(q);
+    const R theta = length(v), phi = r_atan2(theta, q.w), m = r_pow(length(q), t);
+    const R s = m * r_sin(t * phi), c = m * r_cos(t * phi);
+    if (theta == R(0)) return {q.w < R(0) ? s : R(0), R(0), R(0), c};
+    return make(v * (s / theta), c);
+}
+/// The root with positive real part, √|q| (cos(φ/2) + v̂ sin(φ/2)), φ = atan2(|v|, w); the root
+/// √r i for q = -r. For w < 0 it uses ψ = π − φ = atan2(|v|, −w): cos(φ/2) = sin(ψ/2) then keeps
+/// its relative accuracy when tiny.
 template <class R> rq<R> sqrt(rq<R> q) {
     const rv<R> v = vector(q);
     const R theta = length(v);
-    const R r = length(q);
-    const R s = r_sqrt(r);
+    const R s = r_sqrt(length(q));
     if (theta == R(0)) return q.w < R(0) ? rq<R>{s, R(0), R(0), R(0)} : rq<R>{R(0), R(0), R(0), s};
-    const R phi = r_atan2(theta, q.w);
-    return make(v * (s * r_sin(phi / R(2)) / theta), s * r_cos(phi / R(2)));
+    R c, sn;
+    if (q.w >= R(0)) {
+        const R phi = r_atan2(theta, q.w);
+        c = r_cos(phi / R(2)), sn = r_sin(phi / R(2));
+    } else {
+        const R psi = r_atan2(theta, -q.w);
+        c = r_sin(psi / R(2)), sn = r_cos(psi / R(2));
+    }
+    return make(v * (s * sn / theta), s * c);
 }
 template <class R> rq<R> from_axis_angle(rv<R> axis, R angle) {
     const R n = length(axis);
@@ -270,4 +307,59 @@ template <class R> rdq<R> sclerp(rdq<R> a, rdq<R> b, R t, bool negate_b) {
     return a * p;
 }
 
-}  // namespace hamilton::accuracy
+/// The rotation by |v| about v / |v|: (sin(|v|/2) v / |v|, cos(|v|/2)).
+template <class R> rq<R> from_rotation_vector(rv<R> v) {
+    const R theta = length(v);
+    if (theta == R(0)) return {};
+    return make(v * (r_sin(theta / R(2)) / theta), r_cos(theta / R(2)));
+}
+/// 2 atan2(|v|, w) v / |v| of the w >= 0 sign of q.
+template <class R> rv<R> to_rotation_vector(rq<R> q) {
+    if (q.w < R(0)) q = q * R(-1);
+    const rv<R> v = vector(q);
+    const R s = length(v);
+    if (s == R(0)) return {};
+    return v * (R(2) * r_atan2(s, q.w) / s);
+}
+/// The unit dominant eigenvector of the symmetric m (indexed w, x, y, z, returned as a quaternion),
+/// by powers of (m + shift I), shift = the sum of |m_ij| (so every eigenvalue of the sum is >= 0):
+/// ten squarings give (m + shift I)^1024, applied to a start vector not orthogonal to the answer.
+template <class R> rq<R> dominant_eigenvector(const R (&m)[4][4], rq<R> start) {
+    R shift(0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) shift += r_abs(m[i][j]);
+    R p[4][4];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) p[i][j] = (m[i][j] + (i == j ? shift : R(0))) / (R(2) * shift);
+    for (int k = 0; k < 10; ++k) {
+        R sq[4][4];
+        R big(0);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                R s(0);
+                for (int l = 0; l < 4; ++l) s += p[i][l] * p[l][j];
+                sq[i][j] = s;
+                big = r_max(big, r_abs(s));
+            }
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) p[i][j] = sq[i][j] / big;
+    }
+    const R v[4] = {start.w, start.x, start.y, start.z};
+    R out[4];
+    for (int i = 0; i < 4; ++i) {
+        out[i] = R(0);
+        for (int j = 0; j < 4; ++j) out[i] += p[i][j] * v[j];
+    }
+    // Two more plain multiplications by m + shift I polish the last rounding of the squarings.
+    for (int k = 0; k < 2; ++k) {
+        R nx[4];
+        for (int i = 0; i < 4; ++i) {
+            nx[i] = shift * out[i];
+            for (int j = 0; j < 4; ++j) nx[i] += m[i][j] * out[j];
+        }
+        for (int i = 0; i < 4; ++i) out[i] = nx[i];
+    }
+    return normalize(rq<R>{out[1], out[2], out[3], out[0]});
+}
+
+}  // namespace hamilton::ref_math
