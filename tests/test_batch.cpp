@@ -226,8 +226,7 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
     rng g(504);
     for (std::size_t n : sizes) {
         INFO("n = " << n);
-        std::vector<quat<T>> qs(n + 1);
-        for (auto& q : qs) q = random_unit<T>(g);
+        const std::vector<quat<T>> qs = random_units<T>(g, n + 1);
         std::vector<vec3<T>> in_buf = random_points<T>(g, n + 1, T(10)), out_buf(n + 1);
         const quat<T>* q = qs.data() + 1;  // 16 or 32 bytes in: off 64-byte alignment
         const vec3<T>* in = in_buf.data() + 1;

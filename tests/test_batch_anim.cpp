@@ -258,8 +258,7 @@ TEMPLATE_TEST_CASE("batch rotate of pairs in the structure-of-arrays layout equa
     rng g(605);
     for (std::size_t n : sizes) {
         INFO("n = " << n);
-        std::vector<quat<T>> q(n + 1);
-        for (auto& e : q) e = random_unit<T>(g);
+        const std::vector<quat<T>> q = random_units<T>(g, n + 1);
         soa<T> qs(q);
         const quat_arrays<const T> qv{qs.x.data() + 1, qs.y.data() + 1, qs.z.data() + 1, qs.w.data() + 1};
         std::vector<T> x(n + 1), y(n + 1), z(n + 1), ox(n + 1, T(7)), oy(n + 1, T(7)), oz(n + 1, T(7));

@@ -151,12 +151,11 @@ TEMPLATE_TEST_CASE("dualquat: transform_point, translation and to_mat4 against l
         w_point.add(point_ulps(transform_point(dq, p), apply_ref(m, p), mag(p) + mag(t)), q);
         w_trans.add(point_ulps(translation(dq), vec3<L>(t), mag(t)), q);
         w_mat.add(error_ulps(to_mat4(dq), m), q);
+        CHECK(to_mat4(dq) == mat4<T>(to_mat3(dq.real), translation(dq)));  // the rotation's to_mat4, bit for bit
         w_rot.add(point_ulps(transform_vector(dq, p), apply_ref(ref_rigid(q, vec3<T>{}), p), mag(p)), q);
     }
-    HAMILTON_CHECK_WORST(w_point, dq_ulps::point);
-    HAMILTON_CHECK_WORST(w_trans, dq_ulps::point);
+    HAMILTON_CHECK_WORSTS(dq_ulps::point, w_point, w_trans, w_rot);
     HAMILTON_CHECK_WORST(w_mat, dq_ulps::matrix);
-    HAMILTON_CHECK_WORST(w_rot, dq_ulps::point);
 }
 
 TEMPLATE_TEST_CASE("dualquat: a * b applies b first (matrix composition M(a) M(b))", "[dualquat][random][conventions]",
@@ -321,11 +320,7 @@ TEMPLATE_TEST_CASE("dualquat: from_screw against the closed form, and to_screw r
         const vec3<L> m_ref = cross(vec3<L>(c), vec3<L>(axis));
         w_moment.add(point_ulps(s.moment, m_ref, mag(c) / std::sin((L)angle / 2)), axis);
     }
-    HAMILTON_CHECK_WORST(w_point, dq_ulps::screw);
-    HAMILTON_CHECK_WORST(w_angle, dq_ulps::screw);
-    HAMILTON_CHECK_WORST(w_pitch, dq_ulps::screw);
-    HAMILTON_CHECK_WORST(w_axis, dq_ulps::screw);
-    HAMILTON_CHECK_WORST(w_moment, dq_ulps::screw);
+    HAMILTON_CHECK_WORSTS(dq_ulps::screw, w_point, w_angle, w_pitch, w_axis, w_moment);
 }
 
 TEMPLATE_TEST_CASE("dualquat: to_screw of a pure translation, the identity, a half turn and -dq", "[dualquat][screw]",
@@ -555,12 +550,9 @@ TEMPLATE_TEST_CASE("GLM parity: product, transform, construction, inverse, mat3x
         const dualquat<T> gds = dot(gd.real, ours.real) < 0 ? -gd : gd;
         w_cast.add(std::max(error_ulps(ours.real, ref(gds.real)), error_ulps_of(ours.dual, ref(gds.dual), mag(t))), q);
     }
-    HAMILTON_CHECK_WORST(w_mul, dq_ulps::compose);
-    HAMILTON_CHECK_WORST(w_point, dq_ulps::compose);
-    HAMILTON_CHECK_WORST(w_ctor, 4);
-    HAMILTON_CHECK_WORST(w_inv, 4);
-    HAMILTON_CHECK_WORST(w_mat, dq_ulps::matrix);
-    HAMILTON_CHECK_WORST(w_cast, dq_ulps::matrix);
+    HAMILTON_CHECK_WORSTS(dq_ulps::compose, w_mul, w_point);
+    HAMILTON_CHECK_WORSTS(4, w_ctor, w_inv);
+    HAMILTON_CHECK_WORSTS(dq_ulps::matrix, w_mat, w_cast);
     // mat2x4_cast / dualquat_cast(mat2x4) store real, dual as x, y, z, w columns, and round-trip.
     const dualquat<T> a{quat<T>{1, 2, 3, 4}, quat<T>{5, 6, 7, 8}};
     const glm::mat<2, 4, T, glm::defaultp> g24 = glm::mat2x4_cast(to_glm_dq(a));

@@ -98,10 +98,7 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
         det.add(static_cast<double>(std::fabs(determinant(mat3l(m)) - 1) / eps<T>), q);
         CHECK(to_mat3(-q) == m);
     }
-    HAMILTON_CHECK_WORST(vs_ref, ulps::division);
-    HAMILTON_CHECK_WORST(vs_glm, ulps::division);
-    HAMILTON_CHECK_WORST(ortho, ulps::division);
-    HAMILTON_CHECK_WORST(det, ulps::division);
+    HAMILTON_CHECK_WORSTS(ulps::division, vs_ref, vs_glm, ortho, det);
     CHECK(hamilton::test::is_nan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));
 }
 
@@ -155,9 +152,7 @@ TEMPLATE_TEST_CASE("from_mat3 round trips and matches the long double reference 
         // The matrix round trip the other way.
         trip.add(error_ulps(to_mat3(back), mat3l(m)), q);
     }
-    HAMILTON_CHECK_WORST(trip, ulps::division);
-    HAMILTON_CHECK_WORST(vs_ref, ulps::division);
-    HAMILTON_CHECK_WORST(vs_glm, ulps::division);
+    HAMILTON_CHECK_WORSTS(ulps::division, trip, vs_ref, vs_glm);
     HAMILTON_CHECK_WORST(unit, ulps::arithmetic);
     CHECK(from_mat3(mat3<T>{}) == quat<T>{});
 }

@@ -189,9 +189,7 @@ TEMPLATE_TEST_CASE("world/local angular velocity invert the integrators", "[moti
         CHECK(length(v) * std::fabs(dt) <= detail::pi<T> * (1 + 4 * eps<T>));
     }
     // Errors in absolute ε of the rotation vector ω dt (unit quaternions rounded to T carry ~ε).
-    HAMILTON_CHECK_WORST(world, 16);
-    HAMILTON_CHECK_WORST(local, 16);
-    HAMILTON_CHECK_WORST(world_back, 16);
+    HAMILTON_CHECK_WORSTS(16, world, local, world_back);
     // Defined degenerate results.
     const quat<T> q = from_axis_angle(vec3<T>{1, 2, 3}, T(0.4));
     CHECK(world_angular_velocity(q, q, T(0.1)) == vec3<T>{});

@@ -147,12 +147,10 @@ TEMPLATE_TEST_CASE("with assertions off, rotate with a non-unit q is v + |q|² (
     using T = TestType;
     rng g(131);
     for (int n = 0; n < 500; ++n) {
-        const quat<T> q = random_general<T>(g, 6);
-        const vec3<T> v = random_vec3<T>(g);
-        const vec3<long double> want = rotate(normalize(ref(q)), ref(v));
-        const long double n2 = length_squared(ref(q));
+        const general_rotation_case<T> c = random_general_rotation<T>(g);
+        const long double n2 = length_squared(ref(c.q));
         vec3<long double> fast;
-        assert_failures_in([&] { fast = rotate(ref(q), ref(v)); });
-        CHECK(error_ulps(fast, ref(v) + (want - ref(v)) * n2) <= ulps::division);
+        assert_failures_in([&] { fast = rotate(ref(c.q), ref(c.v)); });
+        CHECK(error_ulps(fast, ref(c.v) + (c.want - ref(c.v)) * n2) <= ulps::division);
     }
 }

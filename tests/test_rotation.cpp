@@ -43,8 +43,7 @@ TEMPLATE_TEST_CASE("from_axis_angle is section 12's exponential of the normalize
         vs_glm.add(error_ulps(q, from_glm(gq)), q);
         CHECK(std::fabs(length(q) - T(1)) <= ulps::arithmetic * eps<T>);
     }
-    HAMILTON_CHECK_WORST(vs_exp, ulps::transcendental);
-    HAMILTON_CHECK_WORST(vs_glm, ulps::transcendental);
+    HAMILTON_CHECK_WORSTS(ulps::transcendental, vs_exp, vs_glm);
 
     CHECK(from_axis_angle(vec3<T>{}, T(1)) == quat<T>{});  // zero axis: identity
     CHECK(all_nan(from_axis_angle(vec3<T>{T(NAN), 0, 0}, T(1))));
@@ -131,9 +130,7 @@ TEMPLATE_TEST_CASE("axis-angle round trips on seeded random input", "[rotation][
         angle_err.add(error_ulps(aa.angle, want.angle), q);
         axis_err.add(error_ulps(aa.axis, want.axis), q);
     }
-    HAMILTON_CHECK_WORST(q_trip, ulps::transcendental);
-    HAMILTON_CHECK_WORST(angle_err, ulps::transcendental);
-    HAMILTON_CHECK_WORST(axis_err, ulps::transcendental);
+    HAMILTON_CHECK_WORSTS(ulps::transcendental, q_trip, angle_err, axis_err);
 }
 
 TEST_CASE("to_axis_angle keeps tiny angles in float; GLM's axis() does not", "[rotation][axis_angle][glm]") {
@@ -198,11 +195,7 @@ TEMPLATE_TEST_CASE("rotate agrees with the sandwich q (0, v) q^-1, the matrix an
         glm_err.add(error_ulps(got, from_glm(to_glm(q) * to_glm(v))), q);
         len.add(error_ulps(length(got), (long double)length(ref(v))), q);
     }
-    HAMILTON_CHECK_WORST(fast, ulps::division);
-    HAMILTON_CHECK_WORST(sandwich, ulps::division);
-    HAMILTON_CHECK_WORST(matrix, ulps::division);
-    HAMILTON_CHECK_WORST(glm_err, ulps::division);
-    HAMILTON_CHECK_WORST(len, ulps::division);
+    HAMILTON_CHECK_WORSTS(ulps::division, fast, sandwich, matrix, glm_err, len);
 }
 
 TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q; rotate needs a unit q", "[rotation][rotate]",
@@ -210,10 +203,8 @@ TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q; rotate needs a unit q"
     using T = TestType;
     rng g(131);
     for (int n = 0; n < 500; ++n) {
-        const quat<T> q = random_general<T>(g, 6);
-        const vec3<T> v = random_vec3<T>(g);
-        const vec3<long double> want = rotate(normalize(ref(q)), ref(v));
-        CHECK(error_ulps(rotate_sandwich(q, v), want) <= ulps::division);
+        const general_rotation_case<T> c = random_general_rotation<T>(g);
+        CHECK(error_ulps(rotate_sandwich(c.q, c.v), c.want) <= ulps::division);
         // rotate() with a non-unit q (a precondition violation): tests/test_preconditions.cpp.
     }
     CHECK(hamilton::test::is_nan(rotate_sandwich(quat<T>{0, 0, 0, 0}, vx<T>()).x));
@@ -530,8 +521,7 @@ TEMPLATE_TEST_CASE("angle_between: [0, π], q ≡ -q, full relative precision fo
         const long double want_tiny = 4 * std::atan2(length(ref(a) - ref(c)), length(ref(a) + ref(c)));
         tiny.add(error_ulps(angle_between(a, c), want_tiny), a);
     }
-    HAMILTON_CHECK_WORST(w, ulps::transcendental);
-    HAMILTON_CHECK_WORST(tiny, ulps::transcendental);
+    HAMILTON_CHECK_WORSTS(ulps::transcendental, w, tiny);
     CHECK(angle_between(quat<T>{}, quat<T>{}) == T(0));
     CHECK(hamilton::test::is_nan(angle_between(quat<T>{}, quat<T>{T(NAN), 0, 0, 1})));
 }
@@ -582,10 +572,7 @@ TEMPLATE_TEST_CASE("swing_twist: q == swing * twist, twist about the axis, swing
         const long double cond = length(quat<long double>{dot(vector_part(ref(q)), ah) * ah, (long double)q.w});
         swing_arc.add(static_cast<double>(rotation_distance(st.swing, from_to(ah, rotate(ref(q), ah))) * cond / eps<T>), q);
     }
-    HAMILTON_CHECK_WORST(recompose, ulps::division);
-    HAMILTON_CHECK_WORST(twist_axis, ulps::division);
-    HAMILTON_CHECK_WORST(swing_perp, ulps::division);
-    HAMILTON_CHECK_WORST(swing_arc, ulps::division);
+    HAMILTON_CHECK_WORSTS(ulps::division, recompose, twist_axis, swing_perp, swing_arc);
 }
 
 TEMPLATE_TEST_CASE("swing_twist: hand-built factors come back; degenerate cases are defined",

@@ -178,7 +178,7 @@ constexpr vec3<T> transform_vector(const dualquat<T>& unit_dq, const vec3<T>& v)
 /// translation column translation(dq). A zero, infinite or NaN real gives NaN entries.
 template <class T>
 constexpr mat4<T> to_mat4(const dualquat<T>& dq) noexcept {
-    return mat4<T>(to_mat3(dq.real), translation(dq));
+    return to_mat4(dq.real, translation(dq));
 }
 
 /// The dual quaternion of a rigid 4×4 matrix (real with w >= 0), or nothing when m is not rigid: a

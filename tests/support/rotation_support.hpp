@@ -8,14 +8,35 @@
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
+#include <functional>
+#include <initializer_list>
+#include <string>
+
 /// CHECK a worst_error against a tolerance, with the worst input as the message.
 #define HAMILTON_CHECK_WORST(worst, tolerance) \
     do {                                       \
         INFO((worst).input);                   \
         CHECK((worst).ulps <= (tolerance));    \
     } while (false)
+/// HAMILTON_CHECK_WORST of several worst_errors against one tolerance: a failure names the
+/// worst_error, its worst input and the line of the call.
+#define HAMILTON_CHECK_WORSTS(tolerance, ...) \
+    ::hamilton::test::check_worsts((tolerance), #__VA_ARGS__, __FILE__, __LINE__, {__VA_ARGS__})
 
 namespace hamilton::test {
+
+/// HAMILTON_CHECK_WORSTS's body; names is the comma-separated list of the worst_errors' names.
+inline void check_worsts(double tolerance, const char* names, const char* file, int line,
+                         std::initializer_list<std::reference_wrapper<const worst_error>> worsts) {
+    std::string rest = names;
+    for (const worst_error& w : worsts) {
+        const std::size_t comma = rest.find(',');
+        const std::string name = rest.substr(0, comma);
+        rest = comma == std::string::npos ? std::string() : rest.substr(rest.find_first_not_of(' ', comma + 1));
+        INFO(file << ":" << line << ": " << name << ", worst input " << w.input);
+        CHECK(w.ulps <= tolerance);
+    }
+}
 
 /// The angle (radians, long double) of the rotation between got and want, treating q ≡ -q; both
 /// are normalized in long double first, so a non-unit got is judged by its direction only.

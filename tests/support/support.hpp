@@ -21,6 +21,7 @@
 #include <random>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -171,6 +172,13 @@ quat<T> random_unit(rng& g) {
     do q = random_quat<T>(g); while (length_squared(q) < T(0.01));
     return normalize(q);
 }
+/// n unit quaternions (random_unit), e.g. a batch's input.
+template <class T>
+std::vector<quat<T>> random_units(rng& g, std::size_t n) {
+    std::vector<quat<T>> v(n);
+    for (auto& q : v) q = random_unit<T>(g);
+    return v;
+}
 /// A general quaternion whose magnitude spans 10^-e .. 10^e.
 template <class T>
 quat<T> random_general(rng& g, int e) {
@@ -210,7 +218,27 @@ inline lquat sqrt(const lquat& q) { return adapt::out(ref_math::sqrt(adapt::in(q
 inline lquat exp(const lquat& q) { return adapt::out(ref_math::exp(adapt::in(q))); }
 /// ln r + n̂ φ; ln r + πi for a negative real.
 inline lquat log(const lquat& q) { return adapt::out(ref_math::log(adapt::in(q))); }
+/// v rotated by q / |q|: the sandwich q v q⁻¹ (any non-zero q).
+inline vec3<L> rotate(const lquat& q, const vec3<L>& v) {
+    const ref_math::rv<L> r = ref_math::rotate(adapt::in(q), ref_math::widen<L>(v));
+    return {r.x, r.y, r.z};
+}
 }  // namespace reference
+
+/// rotate's input with a general q: q = random_general(g, 6), v = random_vec3(g), and want, the
+/// reference rotation of v by q / |q|.
+template <class T>
+struct general_rotation_case {
+    quat<T> q;
+    vec3<T> v;
+    vec3<long double> want;
+};
+template <class T>
+general_rotation_case<T> random_general_rotation(rng& g) {
+    const quat<T> q = random_general<T>(g, 6);
+    const vec3<T> v = random_vec3<T>(g);
+    return {q, v, reference::rotate(ref(q), ref(v))};
+}
 
 /// The GLM bridge is hamilton/glm.hpp's (named fields, never GLM's w-first constructor), for
 /// quat, vec3, mat3 and mat4; named here too so tests in this namespace say to_glm(x).

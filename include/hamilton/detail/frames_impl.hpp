@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: MIT
 // Internal: the machinery behind frames.hpp: signed-axis selection.
-// The public header includes it first; it declares the class templates it works on, and its
-// templates reach the public functions by argument-dependent lookup.
+// (fwd.hpp: how it meets the public header.)
 #pragma once
 
 #include "fp.hpp"
+#include "fwd.hpp"
 
 namespace hamilton {
-
-template <class T>
-struct vec3;
 
 namespace detail {
 // A is signed_axis (declared in frames.hpp).

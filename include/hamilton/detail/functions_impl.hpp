@@ -1,21 +1,16 @@
 // SPDX-License-Identifier: MIT
 // Internal: the machinery behind functions.hpp: sinc, exact rescaled lengths for log and pow.
-// The public header includes it first; it declares the class templates it works on, and its
-// templates reach the public functions by argument-dependent lookup.
+// (fwd.hpp: how it meets the public header.)
 #pragma once
 
 #include <cmath>
 #include <limits>
 
 #include "fp.hpp"
+#include "fwd.hpp"
 #include "quat_impl.hpp"
 
 namespace hamilton {
-
-template <class T>
-struct vec3;
-template <class T>
-struct quat;
 
 namespace detail {
 

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Internal: the machinery behind quat.hpp: the scalar-operand trait, max_abs/has_nan/nan_quat, the guarded normalize paths.
-// The public header includes it first; it declares the class templates it works on, and its
-// templates reach the public functions by argument-dependent lookup.
+// (fwd.hpp: how it meets the public header.)
 #pragma once
 
 #include <cmath>
@@ -9,15 +8,11 @@
 #include <type_traits>
 
 #include "fp.hpp"
+#include "fwd.hpp"
 #include "traits.hpp"
 #include "vec3_impl.hpp"
 
 namespace hamilton {
-
-template <class T>
-struct vec3;
-template <class T>
-struct quat;
 
 namespace detail {
 template <class T>

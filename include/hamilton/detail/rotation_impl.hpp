@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Internal: the machinery behind rotation.hpp: the rotation matrix of a near-unit or rescaled q, Shepperd's method and the
 // scaled and guarded from-matrix paths, any_perpendicular.
-// The public header includes it first; it declares the class templates it works on, and its
-// templates reach the public functions by argument-dependent lookup.
+// (fwd.hpp: how it meets the public header.)
 #pragma once
 
 #include <cmath>
@@ -10,16 +9,10 @@
 #include <optional>
 
 #include "fp.hpp"
+#include "fwd.hpp"
 #include "quat_impl.hpp"
 
 namespace hamilton {
-
-template <class T>
-struct vec3;
-template <class T>
-struct quat;
-template <class T>
-struct mat3;
 
 namespace detail {
 template <class T>

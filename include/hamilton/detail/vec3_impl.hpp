@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: MIT
 // Internal: the machinery behind vec3.hpp: rounding barriers (FMA-proof products), max_abs, cross_rounded, the guarded normalize.
-// The public header includes it first; it declares the class templates it works on, and its
-// templates reach the public functions by argument-dependent lookup.
+// (fwd.hpp: how it meets the public header.)
 #pragma once
 
 #include <cmath>
 #include <type_traits>
 
 #include "fp.hpp"
+#include "fwd.hpp"
 
 namespace hamilton {
-
-template <class T>
-struct vec3;
 
 namespace detail {
 // x, which the compiler may not fuse into a neighbouring add as an FMA. Contracted (g++ contracts
