@@ -1,18 +1,17 @@
 // SPDX-License-Identifier: MIT
-// Opt-in interop with GLM (the only hamilton header that includes GLM; hamilton.hpp does not include
-// it). Conversions copy named fields: never GLM's quaternion constructor, whose argument order is
+// Opt-in interop with GLM (with detail/glm_impl.hpp, the only hamilton header that includes GLM;
+// hamilton.hpp does not include it). Conversions copy named fields: never GLM's quaternion constructor, whose argument order is
 // w, x, y, z (storage is x, y, z, w unless GLM_FORCE_QUAT_DATA_WXYZ), so these stay right under either
 // GLM storage setting. Both libraries' matrices are column-major, so element (row, col) maps to
 // glm m[col][row]. Works for float, double and long double, and GLM values of any qualifier.
 #pragma once
-
-#include <cstddef>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "detail/glm_impl.hpp"
 #include "mat3.hpp"
 #include "mat4.hpp"
 #include "quat.hpp"
@@ -48,20 +47,6 @@ template <class T, glm::qualifier Q>
 vec3<T> from_glm(const glm::vec<3, T, Q>& v) noexcept {
     return {v.x, v.y, v.z};
 }
-
-namespace detail {
-// Copies an N×N column-major matrix element by element: hamilton m(row, col) <-> glm g[col][row].
-template <glm::length_t N, class T, glm::qualifier Q, class M>
-void copy_to_glm(glm::mat<N, N, T, Q>& g, const M& m) noexcept {
-    for (glm::length_t c = 0; c < N; ++c)
-        for (glm::length_t r = 0; r < N; ++r) g[c][r] = m(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
-}
-template <glm::length_t N, class T, glm::qualifier Q, class M>
-void copy_from_glm(M& m, const glm::mat<N, N, T, Q>& g) noexcept {
-    for (glm::length_t c = 0; c < N; ++c)
-        for (glm::length_t r = 0; r < N; ++r) m(static_cast<std::size_t>(r), static_cast<std::size_t>(c)) = g[c][r];
-}
-}  // namespace detail
 
 /// The same matrix as a glm::mat3 / glm::dmat3: element (row, col) is g[col][row].
 template <class T>

@@ -5,23 +5,12 @@
 #pragma once
 
 #include <cmath>
-#include <limits>
-#include <random>
 
 #include "detail/fp.hpp"
+#include "detail/random_impl.hpp"
 #include "quat.hpp"
 
 namespace hamilton {
-
-namespace detail {
-// A uniform number in [0, 1) from a uniform random bit generator.
-template <class T, class Generator>
-T canonical(Generator& g) noexcept {
-    const T u = std::generate_canonical<T, std::numeric_limits<T>::digits>(g);
-    // Some standard libraries can return 1 (LWG 2524); keep the interval half-open.
-    return u < T(1) ? u : T(1) - std::numeric_limits<T>::epsilon() / T(2);
-}
-}  // namespace detail
 
 /// A rotation drawn uniformly (Haar measure) from all rotations, using three numbers from the
 /// caller's uniform random bit generator (Shoemake's subgroup method). Unit length, any sign of w.
