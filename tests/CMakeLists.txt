@@ -123,18 +123,27 @@ add_subdirectory(docs)
 #  - windows_macros: every header after <windows.h>'s function-like min/max macros.
 #  - consumer_warnings: every public function for float, double and long double under the warning
 #    flags of a strict consumer, with -Werror.
+#  - consumer_warnings_fast_math: the same TU and flags under -ffast-math (MSVC /fp:fast), where clang
+#    18+ adds -Wnan-infinity-disabled for every use of numeric_limits' infinity() and quiet_NaN().
 add_library(hamilton_windows_macros OBJECT build_checks/windows_macros.cpp)
 target_link_libraries(hamilton_windows_macros PRIVATE hamilton::hamilton glm::glm hamilton_project_options)
-add_library(hamilton_consumer_warnings OBJECT build_checks/consumer_warnings.cpp)
-target_link_libraries(hamilton_consumer_warnings PRIVATE hamilton::hamilton glm::glm)
+foreach(_variant consumer_warnings consumer_warnings_fast_math)
+  add_library(hamilton_${_variant} OBJECT build_checks/consumer_warnings.cpp)
+  target_link_libraries(hamilton_${_variant} PRIVATE hamilton::hamilton glm::glm)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(hamilton_${_variant} PRIVATE
+      -Werror -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion -Wfloat-equal
+      -Wold-style-cast -Wundef -Wcast-align -Wshadow -Wnull-dereference)
+  elseif(MSVC)
+    target_compile_options(hamilton_${_variant} PRIVATE /W4 /WX)
+  endif()
+endforeach()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(hamilton_consumer_warnings PRIVATE
-    -Werror -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion -Wfloat-equal
-    -Wold-style-cast -Wundef -Wcast-align -Wshadow -Wnull-dereference)
+  target_compile_options(hamilton_consumer_warnings_fast_math PRIVATE -ffast-math)
 elseif(MSVC)
-  target_compile_options(hamilton_consumer_warnings PRIVATE /W4 /WX)
+  target_compile_options(hamilton_consumer_warnings_fast_math PRIVATE /fp:fast)
 endif()
-foreach(_check windows_macros consumer_warnings)
+foreach(_check windows_macros consumer_warnings consumer_warnings_fast_math)
   add_test(NAME build_${_check}
            COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target hamilton_${_check})
   set_tests_properties(build_${_check} PROPERTIES LABELS package)

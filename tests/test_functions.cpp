@@ -124,9 +124,15 @@ TEMPLATE_TEST_CASE("sqrt over the whole exponent range, denormals and max finite
     CHECK(error_ulps(sqrt(Q::real(-max)), lquat{std::sqrt((long double)max), 0, 0, 0}) <= ulps::transcendental);
     CHECK(error_ulps(sqrt(Q{max, 0, 0, max}), ref_::sqrt(ref(Q{max, 0, 0, max}))) <= ulps::transcendental);
     CHECK(error_ulps(sqrt(Q{max, max, max, -max}), ref_::sqrt(ref(Q{max, max, max, -max}))) <= ulps::transcendental);
-    CHECK(error_ulps(sqrt(Q::real(4 * dmin)), lquat::real(2 * std::sqrt((long double)dmin))) <= ulps::transcendental);
-    CHECK(error_ulps(sqrt(Q{dmin, 0, 0, -dmin}), ref_::sqrt(ref(Q{dmin, 0, 0, -dmin}))) <= ulps::transcendental);
-    CHECK(error_ulps(sqrt(Q{0, 0, 3 * dmin, 0}), ref_::sqrt(ref(Q{0, 0, 3 * dmin, 0}))) <= ulps::transcendental);
+    if (daz_v<T>) {  // fast math on SSE: denormals-are-zero reads these as zero, and sqrt(0) = 0
+        CHECK(sqrt(Q::real(4 * dmin)) == Q{0, 0, 0, 0});
+        CHECK(sqrt(Q{dmin, 0, 0, -dmin}) == Q{0, 0, 0, 0});
+        CHECK(sqrt(Q{0, 0, 3 * dmin, 0}) == Q{0, 0, 0, 0});
+    } else {
+        CHECK(error_ulps(sqrt(Q::real(4 * dmin)), lquat::real(2 * std::sqrt((long double)dmin))) <= ulps::transcendental);
+        CHECK(error_ulps(sqrt(Q{dmin, 0, 0, -dmin}), ref_::sqrt(ref(Q{dmin, 0, 0, -dmin}))) <= ulps::transcendental);
+        CHECK(error_ulps(sqrt(Q{0, 0, 3 * dmin, 0}), ref_::sqrt(ref(Q{0, 0, 3 * dmin, 0}))) <= ulps::transcendental);
+    }
 }
 
 TEMPLATE_TEST_CASE("sqrt of NaN and infinities", "[functions][sqrt][degenerate]", HAMILTON_ALL_REAL_TYPES) {
@@ -275,7 +281,11 @@ TEMPLATE_TEST_CASE("log against the reference over the whole exponent range; |ve
     for (const quat<T> q : {quat<T>{0, 0, 0, dmin}, quat<T>{dmin, 0, 0, -dmin}, quat<T>{0, 3 * dmin, 0, 4 * dmin},
                             quat<T>{max, 0, 0, 0}, quat<T>{max, max, max, max}, quat<T>{0, 0, -max, -max}}) {
         CAPTURE(q);
-        CHECK(error_ulps(log(q), ref_::log(ref(q))) <= ulps::transcendental);
+        if (daz_v<T> && std::fabs(q.w) < std::numeric_limits<T>::min() && std::fabs(q.x) < std::numeric_limits<T>::min() &&
+            std::fabs(q.y) < std::numeric_limits<T>::min())
+            CHECK(log(q) == quat<T>{0, 0, 0, -inf_v<T>});  // fast math, denormals-are-zero: log(0)
+        else
+            CHECK(error_ulps(log(q), ref_::log(ref(q))) <= ulps::transcendental);
     }
 }
 
@@ -367,7 +377,10 @@ TEMPLATE_TEST_CASE("pow against the polar reference, whole exponent range", "[fu
                             quat<T>{max, max, -max, max}}) {
         for (const T t : {T(0.5), T(-0.5), T(1) / T(3), T(-0.25), T(0.75)}) {
             CAPTURE(q, t);
-            CHECK(error_ulps(pow(q, t), ref_::polar_pow(ref(q), (long double)t)) <= ulps::transcendental);
+            if (daz_v<T> && std::fabs(q.w) < std::numeric_limits<T>::min())  // fast math, DAZ: pow(0, t)
+                CHECK(pow(q, t) == (t > 0 ? quat<T>{0, 0, 0, 0} : quat<T>::real(inf_v<T>)));
+            else
+                CHECK(error_ulps(pow(q, t), ref_::polar_pow(ref(q), (long double)t)) <= ulps::transcendental);
         }
     }
 }

@@ -89,9 +89,7 @@ constexpr const char* top = "top: 1/y of a huge y flushes to 0";
 inline std::string fm(const char* why, const std::string& call) {
     return "fast math (" + std::string(why) + "): " + call;
 }
-/// Where denormals-are-zero applies: fast math with SSE (float, double); x87 long double has no DAZ.
-template <class T>
-constexpr bool daz_v = fast_math && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+using hamilton::test::daz_v;  // denormals-are-zero: fast math on SSE float and double
 /// Each component 0 or subnormal: what a denormals-are-zero build reads as the zero vector.
 template <class T>
 bool reads_as_zero(T v) {

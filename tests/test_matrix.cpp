@@ -154,7 +154,7 @@ TEMPLATE_TEST_CASE("from_mat3 round trips and matches the long double reference 
     }
     HAMILTON_CHECK_WORSTS(ulps::division, trip, vs_ref, vs_glm);
     HAMILTON_CHECK_WORST(unit, ulps::arithmetic);
-    CHECK(from_mat3(mat3<T>{}) == quat<T>{});
+    CHECK_THAT(from_mat3(mat3<T>{}), is_exactly(quat<T>{}));
 }
 
 TEMPLATE_TEST_CASE("from_mat3 is accurate near a half turn, where the trace formula fails",

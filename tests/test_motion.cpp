@@ -79,6 +79,11 @@ TEMPLATE_TEST_CASE("from_rotation_vector matches the closed form at every angle"
     CHECK(error_ulps(q.w, ref_from_rotvec(tiny).w) <= 0.5);
 }
 
+// q · 2^e, exact (no division, which fast math would turn into a product with an overflowing 1/s).
+inline quat<long double> ldexp(const quat<long double>& q, int e) {
+    return {std::ldexp(q.x, e), std::ldexp(q.y, e), std::ldexp(q.z, e), std::ldexp(q.w, e)};
+}
+
 TEMPLATE_TEST_CASE("to_rotation_vector matches the closed form, angle in [0, pi]", "[motion][rotvec]",
                    HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
@@ -111,7 +116,10 @@ TEMPLATE_TEST_CASE("to_rotation_vector matches the closed form, angle in [0, pi]
     const quat<T> q = from_axis_angle(vec3<T>{1, 2, 3}, T(0.7));
     const vec3<T> r = to_rotation_vector(q);
     for (T s : {T(1e-30), T(1e30), std::numeric_limits<T>::max() / 2, std::numeric_limits<T>::denorm_min() * 1024}) {
-        CHECK(error_ulps(to_rotation_vector(q * s), ref_to_rotvec(quat<L>(q * s) / static_cast<L>(s))) <= 4);
+        if (daz_v<T> && s < std::numeric_limits<T>::min())  // fast math, DAZ: q s reads as zero
+            CHECK(to_rotation_vector(q * s) == vec3<T>{});
+        else
+            CHECK(error_ulps(to_rotation_vector(q * s), ref_to_rotvec(ldexp(quat<L>(q * s), -std::ilogb(s)))) <= 4);
     }
     CHECK(error_ulps(r, ref_to_rotvec(q)) <= 4);
 }
@@ -143,7 +151,10 @@ TEMPLATE_TEST_CASE("canonical: w >= 0, the stated rule at w = 0, bitwise sign in
     CHECK(canonical(Q{0, 0, -3, 0}) == Q{0, 0, 3, 0});
     CHECK(canonical(Q{nz, nz, -3, nz}) == Q{0, 0, 3, 0});
     CHECK(std::signbit(canonical(Q{nz, nz, -3, nz}).w) == false);  // -q of -0 is +0
-    CHECK(std::signbit(canonical(Q{1, 0, 0, nz}).w) == true);     // -0 counts as w >= 0: kept
+    // -0 counts as w >= 0: kept. Fast math (-fno-signed-zeros) does not keep the sign of a zero; q is
+    // still kept rather than negated there.
+    if (HAMILTON_TEST_FAST_MATH) CHECK(canonical(Q{1, 0, 0, nz}) == Q{1, 0, 0, 0});
+    else CHECK(std::signbit(canonical(Q{1, 0, 0, nz}).w) == true);
     STATIC_REQUIRE(canonical(Q{1, 2, 3, -4}) == Q{-1, -2, -3, 4});
     rng g(104);
     for (int i = 0; i < 200; ++i) {

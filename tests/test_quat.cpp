@@ -185,8 +185,8 @@ TEMPLATE_TEST_CASE("section 8: q q̄ = q̄ q = |q|², and the inverse formula q�
     // Exact small cases.
     CHECK(conjugate(quat<T>{1, 2, 3, 4}) == quat<T>{-1, -2, -3, 4});
     CHECK(length_squared(quat<T>{1, 2, 3, 4}) == 30);
-    CHECK(inverse(quat<T>{0, 0, 0, 2}) == quat<T>{0, 0, 0, T(0.5)});
-    CHECK(inverse(quat<T>{0, 4, 0, 0}) == quat<T>{0, T(-0.25), 0, 0});
+    CHECK_THAT((inverse(quat<T>{0, 0, 0, 2})), is_exactly(quat<T>{0, 0, 0, T(0.5)}));
+    CHECK_THAT((inverse(quat<T>{0, 4, 0, 0})), is_exactly(quat<T>{0, T(-0.25), 0, 0}));
 }
 
 TEMPLATE_TEST_CASE("section 8: left division a⁻¹b and right division ab⁻¹ differ; a / b is right division",
@@ -195,8 +195,8 @@ TEMPLATE_TEST_CASE("section 8: left division a⁻¹b and right division ab⁻¹ 
     using Q = quat<T>;
     // a = 1 + i: a⁻¹ j = (j − k)/2 but j a⁻¹ = (j + k)/2.
     const Q a{1, 0, 0, 1}, j{0, 1, 0, 0};
-    CHECK(left_divide(a, j) == Q{0, T(0.5), T(-0.5), 0});
-    CHECK(right_divide(j, a) == Q{0, T(0.5), T(0.5), 0});
+    CHECK_THAT(left_divide(a, j), is_exactly(Q{0, T(0.5), T(-0.5), 0}));
+    CHECK_THAT(right_divide(j, a), is_exactly(Q{0, T(0.5), T(0.5), 0}));
     CHECK(j / a == right_divide(j, a));
     rng g(9);
     worst_error wl, wr;
@@ -384,7 +384,7 @@ TEMPLATE_TEST_CASE("scalars mix with quaternions on both sides of + − * / (int
         CHECK(s - q == Q::real(t) - q);
         CHECK(q * s == q * Q::real(t));
         CHECK(s * q == Q::real(t) * q);
-        CHECK(q / s == Q{q.x / t, q.y / t, q.z / t, q.w / t});
+        CHECK_THAT(q / s, is_exactly(Q{q.x / t, q.y / t, q.z / t, q.w / t}));
         CHECK(s / q == Q::real(t) * inverse(q));
     };
     check_scalar(2);
@@ -402,7 +402,7 @@ TEMPLATE_TEST_CASE("scalars mix with quaternions on both sides of + − * / (int
     CHECK(1 - q == Q{-1, 2, T(-0.5), -3});
     CHECK(2 * q == Q{2, -4, 1, 8});
     CHECK(q / 2 == Q{T(0.5), -1, T(0.25), 2});
-    CHECK(2 / Q{0, 0, 0, 4} == Q{0, 0, 0, T(0.5)});
+    CHECK_THAT((2 / Q{0, 0, 0, 4}), is_exactly(Q{0, 0, 0, T(0.5)}));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -414,8 +414,8 @@ TEST_CASE("length of (1e30, 1e30, 0, 0) in float is 1.414e30, not inf; tiny valu
     CHECK(length_squared(big) == std::numeric_limits<float>::infinity());  // documented: it may overflow
     const quatf tiny{0, 0, 0, 1e-30f};
     CHECK(length(tiny) == 1e-30f);
-    CHECK(normalize(tiny) == quatf{0, 0, 0, 1});
-    CHECK(normalize(quatf{0, 1e-30f, 0, 0}) == quatf{0, 1, 0, 0});
+    CHECK_THAT(normalize(tiny), is_exactly(quatf{0, 0, 0, 1}));
+    CHECK_THAT((normalize(quatf{0, 1e-30f, 0, 0})), is_exactly(quatf{0, 1, 0, 0}));
     CHECK(error_ulps(normalize(big), quat<long double>{std::sqrt(0.5L), std::sqrt(0.5L), 0, 0}) <= ulps::division);
     CHECK(error_ulps(inverse(quatf{1e20f, 0, 0, 0}), quat<long double>{-1e-20L, 0, 0, 0}) <= ulps::division);
     CHECK(error_ulps(inverse(quatf{1e-25f, 0, 0, 0}), quat<long double>{-1e25L, 0, 0, 0}) <= ulps::division);
@@ -431,8 +431,8 @@ TEMPLATE_TEST_CASE("length, normalize, inverse at the extremes: max finite and d
     CHECK(length(Q{max, 0, 0, 0}) == max);
     CHECK(length(Q{max / 2, max / 2, max / 2, max / 2}) == max);
     CHECK(length(Q{max, max, 0, 0}) == inf_v<T>);  // √2 max is not finite: overflow is the right answer
-    CHECK(normalize(Q{max, max, max, max}) == Q{T(0.5), T(0.5), T(0.5), T(0.5)});
-    CHECK(normalize(Q{0, 0, -max, 0}) == Q{0, 0, -1, 0});
+    CHECK_THAT((normalize(Q{max, max, max, max})), is_exactly(Q{T(0.5), T(0.5), T(0.5), T(0.5)}));
+    CHECK_THAT((normalize(Q{0, 0, -max, 0})), is_exactly(Q{0, 0, -1, 0}));
     // 1/max is below the smallest normal: one rounding into the denormals.
     const Q inv_max = inverse(Q{max, 0, 0, 0});
     CHECK(std::fabs(inv_max.x + T(1) / max) <= dmin);
@@ -442,14 +442,22 @@ TEMPLATE_TEST_CASE("length, normalize, inverse at the extremes: max finite and d
     CHECK(length(Q{dmin, 0, 0, 0}) == dmin);
     CHECK(length(Q{3 * dmin, 4 * dmin, 0, 0}) == 5 * dmin);
     CHECK(length(Q{0, 0, 3 * nmin, 4 * nmin}) == 5 * nmin);
-    CHECK(normalize(Q{dmin, 0, 0, 0}) == Q{1, 0, 0, 0});
-    CHECK(normalize(Q{0, 0, 0, -dmin}) == Q{0, 0, 0, -1});
-    CHECK(normalize(Q{3 * dmin, 0, 4 * dmin, 0}) == Q{T(3) / T(5), 0, T(4) / T(5), 0});
-    CHECK(try_normalize(Q{0, dmin, 0, 0}).has_value());
+    // Under fast math on SSE, denormals-are-zero reads these inputs as the zero quaternion: the
+    // documented zero answers (identity, nullopt) instead.
+    if (daz_v<T>) {
+        CHECK(normalize(Q{dmin, 0, 0, 0}) == Q{});
+        CHECK(normalize(Q{3 * dmin, 0, 4 * dmin, 0}) == Q{});
+        CHECK_FALSE(try_normalize(Q{0, dmin, 0, 0}).has_value());
+    } else {
+        CHECK(normalize(Q{dmin, 0, 0, 0}) == Q{1, 0, 0, 0});
+        CHECK(normalize(Q{0, 0, 0, -dmin}) == Q{0, 0, 0, -1});
+        CHECK(normalize(Q{3 * dmin, 0, 4 * dmin, 0}) == Q{T(3) / T(5), 0, T(4) / T(5), 0});
+        CHECK(try_normalize(Q{0, dmin, 0, 0}).has_value());
+    }
     // 1/denormal overflows (the true value exceeds max); 1/(smallest normal) does not.
     CHECK(inverse(Q{0, 0, 0, dmin}).w == inf_v<T>);
-    CHECK(inverse(Q{0, 0, 0, nmin}) == Q{0, 0, 0, T(1) / nmin});
-    CHECK(inverse(Q{0, 4 * nmin, 0, 0}) == Q{0, T(-0.25) / nmin, 0, 0});
+    CHECK_THAT((inverse(Q{0, 0, 0, nmin})), is_exactly(Q{0, 0, 0, T(1) / nmin}));
+    CHECK_THAT((inverse(Q{0, 4 * nmin, 0, 0})), is_exactly(Q{0, T(-0.25) / nmin, 0, 0}));
 }
 
 TEMPLATE_TEST_CASE("length, normalize, inverse against the reference over the whole exponent range",
@@ -524,11 +532,11 @@ TEMPLATE_TEST_CASE("infinite components: length +inf, normalize to their directi
     const T inf = inf_v<T>;
     CHECK(length(Q{inf, 1, 0, 0}) == inf);
     CHECK(length(Q{0, 0, 0, -inf}) == inf);
-    CHECK(normalize(Q{inf, 1, 0, 0}) == Q{1, 0, 0, 0});
-    CHECK(normalize(Q{0, 0, -inf, 5}) == Q{0, 0, -1, 0});
+    CHECK_THAT((normalize(Q{inf, 1, 0, 0})), is_exactly(Q{1, 0, 0, 0}));
+    CHECK_THAT((normalize(Q{0, 0, -inf, 5})), is_exactly(Q{0, 0, -1, 0}));
     const Q two_inf = normalize(Q{inf, -inf, 0, 1});
     CHECK(error_ulps(two_inf, quat<long double>{std::sqrt(0.5L), -std::sqrt(0.5L), 0, 0}) <= ulps::division);
-    CHECK(*try_normalize(Q{0, inf, 0, 0}) == Q{0, 1, 0, 0});
+    CHECK_THAT((*try_normalize(Q{0, inf, 0, 0})), is_exactly(Q{0, 1, 0, 0}));
     CHECK(inverse(Q{inf, 1, 2, 3}) == Q{0, 0, 0, 0});
     CHECK(*try_inverse(Q{0, 0, 0, -inf}) == Q{0, 0, 0, 0});
 }

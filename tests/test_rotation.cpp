@@ -322,7 +322,7 @@ TEMPLATE_TEST_CASE("from_to is stable for parallel and antiparallel inputs; zero
                    "[rotation][from_to]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     const vec3<T> u = normalize(vec3<T>{1, 2, 3});
-    CHECK(from_to(u, u) == quat<T>{});
+    CHECK_THAT(from_to(u, u), is_exactly(quat<T>{}));
     CHECK(rotation_distance(from_to(u, T(7) * u), quat<T>{}) <= 2 * eps<T>);
     CHECK(from_to(vec3<T>{}, u) == quat<T>{});
     CHECK(from_to(u, vec3<T>{}) == quat<T>{});
@@ -335,9 +335,9 @@ TEMPLATE_TEST_CASE("from_to is stable for parallel and antiparallel inputs; zero
         CHECK(std::fabs(dot(vector_part(q), normalize(a))) <= eps<T>);
         CHECK(error_ulps(rotate(q, normalize(a)), -normalize(ref(a))) <= ulps::division);
     }
-    CHECK(from_to(vx<T>(), -vx<T>()) == quat<T>{0, 0, 1, 0});  // x -> -x: half turn about z
-    CHECK(from_to(vy<T>(), -vy<T>()) == quat<T>{0, 0, -1, 0});
-    CHECK(from_to(vz<T>(), -vz<T>()) == quat<T>{0, 1, 0, 0});
+    CHECK_THAT(from_to(vx<T>(), -vx<T>()), is_exactly(quat<T>{0, 0, 1, 0}));  // x -> -x: half turn about z
+    CHECK_THAT(from_to(vy<T>(), -vy<T>()), is_exactly(quat<T>{0, 0, -1, 0}));
+    CHECK_THAT(from_to(vz<T>(), -vz<T>()), is_exactly(quat<T>{0, 1, 0, 0}));
     // Near parallel and near antiparallel: residual a few ulps at every offset.
     for (const T d : {T(1e-1), T(1e-3), T(4e-4), T(1e-4), T(1e-6), T(1e-9), T(1e-20)}) {
         INFO("offset " << d);
@@ -401,8 +401,8 @@ TEMPLATE_TEST_CASE("look_rotation: which local axis looks along forward, +Y towa
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     // The neutral pose of each convention is the identity.
-    CHECK(look_rotation(-vz<T>(), vy<T>(), look_axis::minus_z) == quat<T>{});
-    CHECK(look_rotation(vz<T>(), vy<T>(), look_axis::plus_z) == quat<T>{});
+    CHECK_THAT(look_rotation(-vz<T>(), vy<T>(), look_axis::minus_z), is_exactly(quat<T>{}));
+    CHECK_THAT(look_rotation(vz<T>(), vy<T>(), look_axis::plus_z), is_exactly(quat<T>{}));
     // Looking along +x: a quarter turn about +y for +Z-forward, about -y for -Z-forward.
     CHECK(rotation_distance(look_rotation(vx<T>(), vy<T>(), look_axis::plus_z),
                             from_axis_angle(vy<T>(), pi<T> / T(2))) <= 4 * eps<T>);
@@ -446,7 +446,7 @@ TEMPLATE_TEST_CASE("look_rotation is defined when forward is parallel to up, and
             const quat<T> q = look_rotation(f, vy<T>(), ax);
             CHECK(error_ulps(length(q), 1.0L) <= ulps::arithmetic);
             CHECK(error_ulps(rotate(q, local_forward), normalize(ref(f))) <= ulps::division);
-            CHECK(q == from_to(local_forward, f));
+            CHECK_THAT(q, is_exactly(from_to(local_forward, f)));
         }
         CHECK(look_rotation(vx<T>(), vec3<T>{}, ax) == from_to(local_forward, vx<T>()));  // zero up
         CHECK(look_rotation(vec3<T>{}, vy<T>(), ax) == quat<T>{});                        // zero forward
@@ -482,7 +482,7 @@ TEST_CASE("GLM quatLookAt is not a unit quaternion for a non-unit, vertical or n
     // Non-unit direction (GLM documents "needs to be normalized"): |q| = 1.22.
     const quatf g1 = from_glm(glm::quatLookAtRH(glm::vec3{0, 0, -2}, up));
     CHECK(std::fabs(length(g1) - 1) > 0.2f);
-    CHECK(look_rotation(vec3f{0, 0, -2}, from_glm(up), look_axis::minus_z) == quatf{});
+    CHECK_THAT((look_rotation(vec3f{0, 0, -2}, from_glm(up), look_axis::minus_z)), is_exactly(quatf{}));
     // Direction parallel to up: the right vector is 0 and GLM returns (x=0.5, w=0.5), |q| = 0.707.
     const quatf g2 = from_glm(glm::quatLookAtRH(up, up));
     CHECK(g2 == quatf{0.5f, 0, 0, 0.5f});
@@ -533,7 +533,11 @@ TEST_CASE("angle_between keeps a 1e-7 rad difference in float, where 2 acos(|a·
     const long double want = 4 * std::atan2(length(ref(a) - ref(b)), length(ref(a) + ref(b)));
     CHECK(std::fabs(want - 1e-7L) < 1e-8L);
     CHECK(error_ulps(angle_between(a, b), want) <= ulps::transcendental);
-    CHECK(2 * std::acos(std::min(1.0f, std::fabs(dot(a, b)))) == 0.0f);
+    // GLM's formula: 0 in IEEE; under fast math (a normalized through rsqrt) dot(a, b) is not 1 and
+    // it gives some 1e-4 instead: wrong either way, by three orders of magnitude or more.
+    const float naive = 2 * std::acos(std::min(1.0f, std::fabs(dot(a, b))));
+    if (HAMILTON_TEST_FAST_MATH) CHECK(std::fabs(naive - float(want)) > 1000 * float(want));
+    else CHECK(naive == 0.0f);
 }
 
 TEMPLATE_TEST_CASE("same_rotation treats q and -q as equal and honours the tolerance",
@@ -594,7 +598,7 @@ TEMPLATE_TEST_CASE("swing_twist: hand-built factors come back; degenerate cases 
     }
     // Pure twist: swing is the identity.
     const swing_twist_parts<T> pure = swing_twist(twist, vz<T>());
-    CHECK(pure.twist == twist);
+    CHECK_THAT(pure.twist, is_exactly(twist));
     CHECK(error_ulps(pure.swing, quat<long double>{}) <= ulps::arithmetic);
     CHECK(all_nan(swing_twist(quat<T>{T(NAN), 0, 0, 1}, vz<T>()).swing));
 }

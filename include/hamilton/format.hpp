@@ -112,9 +112,9 @@ It put_number(It out, T v, const format_spec& spec) {
         const std::to_chars_result r = to_chars(buf, buf + max_chars<T>, quat<T>{0, 0, 0, v});
         return std::copy(buf, r.ptr, out);
     }
-    if (std::isnan(v) || std::isinf(v)) {
+    if (!detail::is_finite(v)) {
         if (std::signbit(v)) *out++ = '-';
-        return put_text(out, std::isnan(v) ? "nan" : "inf");
+        return put_text(out, detail::is_nan(v) ? "nan" : "inf");
     }
     // printf's conversions are the standard's definition of e, f and g; the locale's decimal point
     // is put back to '.', as std::format (without L) writes it.
@@ -140,13 +140,13 @@ It put_quat(It out, const quat<T>& q, const format_spec& spec) {
     bool any = false;
     for (int n = 0; n < 4; ++n) {
         const bool neg = std::signbit(coord[n]);
-        if (coord[n] == T(0) && !neg) continue;
+        if (detail::is_zero(coord[n]) && !neg) continue;
         out = put_text(out, any ? (neg ? " - " : " + ") : (neg ? "-" : ""));
         any = true;
         const T mag = std::fabs(coord[n]);
-        if (n > 0 && mag != T(1)) {
+        if (n > 0 && !detail::equal(mag, T(1))) {
             out = put_number(out, mag, spec);
-            if (!std::isfinite(mag)) *out++ = ' ';
+            if (!detail::is_finite(mag)) *out++ = ' ';
         } else if (n == 0) {
             out = put_number(out, mag, spec);
         }

@@ -83,7 +83,7 @@ quat<T> sqrt(const quat<T>& q) noexcept {
     if (detail::is_zero(m)) return {T(0), T(0), T(0), T(0)};
     if (detail::is_inf(m)) {
         const quat<T> s = sqrt(normalize(q));
-        const T inf = std::numeric_limits<T>::infinity();
+        const T inf = detail::inf_value<T>();
         return {detail::scale_keep_zero(vector_part(s), inf), detail::is_zero(s.w) ? T(0) : inf};
     }
     if (m > detail::square_range<T>::limit || m < T(1) / detail::square_range<T>::limit) {

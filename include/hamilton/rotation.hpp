@@ -54,7 +54,7 @@ constexpr vec3<T> rotate(const quat<T>& unit_q, const vec3<T>& v) noexcept {
 template <class T>
 constexpr vec3<T> rotate_sandwich(const quat<T>& q_any, const vec3<T>& v) noexcept {
     // An exact power-of-two rescaling changes nothing but keeps q^-1 finite for subnormal q.
-    const quat<T> q = q_any * detail::square_scale(detail::max_abs(q_any));
+    const quat<T> q = detail::scaled(q_any, detail::square_scale(detail::max_abs(q_any)));
     return vector_part(q * quat<T>::pure(v) * inverse(q));
 }
 
@@ -102,7 +102,7 @@ template <class T>
 axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return {detail::nan_vec3<T>(), detail::quiet_nan<T>()};
     // An exact power-of-two rescaling, so |(x, y, z)| cannot overflow for a q near the top of the range.
-    const quat<T> qs = q * detail::square_scale(detail::max_abs(q));
+    const quat<T> qs = detail::scaled(q, detail::square_scale(detail::max_abs(q)));
     // q and -q are the same rotation: use the one with w >= 0, so θ/2 = atan2(s, w) is in [0, π/2].
     const bool flip = qs.w < T(0);
     const vec3<T> v = flip ? -vector_part(qs) : vector_part(qs);
@@ -298,7 +298,7 @@ template <class T>
 vec3<T> to_rotation_vector(const quat<T>& q) noexcept {
     if (detail::has_nan(q)) return detail::nan_vec3<T>();
     const quat<T> c = canonical(detail::is_inf(detail::max_abs(q)) ? *try_normalize(q) : q);
-    const quat<T> qs = c * detail::square_scale(detail::max_abs(c));
+    const quat<T> qs = detail::scaled(c, detail::square_scale(detail::max_abs(c)));
     const vec3<T> v{qs.x, qs.y, qs.z};
     const T s = length(v);
     if (detail::is_zero(s)) return {};

@@ -193,6 +193,11 @@ constexpr bool build_fma = true;  // the compiler may contract a * b + c (g++ do
 #else
 constexpr bool build_fma = false;
 #endif
+#if defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)
+constexpr bool build_fast_math = true;  // reciprocals, rsqrt + Newton, reassociation, no signed zeros
+#else
+constexpr bool build_fast_math = false;
+#endif
 constexpr build_bound_row build_bounds[] = {
     // FMA contraction changes the rounding of every product q * step, and so the random walk of
     // |q|: 4.0e4 ulps in float at -O3 -march=native (README "FMA"), against 2.64e4 without.
@@ -202,6 +207,20 @@ constexpr build_bound_row build_bounds[] = {
     // just off the negative real axis: measured 8.96 ulps (quick mode) under wine.
     {build_mingw, "MinGW-w64 (long double libm of the MinGW runtime)",
      {"pow", "near -real", 8, 8, 12}, "the runtime's powl, atan2l, sinl, cosl"},
+    // Fast math (docs/platforms.md, "Fast math"): the compiler divides through a reciprocal
+    // (x / s = x · (1/s): two roundings), computes 1/sqrt as rsqrt and a Newton step (g++, float) and
+    // reassociates, so the half-ulp and one-ulp rows gain about an ulp. Measured in quick mode with
+    // g++ 12 -ffast-math (a / s 0.80, to_axis_angle axis 1.65 and 1.19, from_mat3 1.06, from_to
+    // 1.09, angle_between 0.60, rotation_spline 25.4), each bound about 1.5 times that.
+    {build_fast_math, "fast math", {"a / s", "general", 1.25, 1.25, 1.25}, "x / s is x · (1/s)"},
+    {build_fast_math, "fast math", {"log", "tiny angle", 2.5, 2.5, 2.5}, "reciprocals and rsqrt"},
+    {build_fast_math, "fast math", {"to_axis_angle: axis", "tiny angle", 2.5, 2.5, 2.5}, "rsqrt in normalize"},
+    {build_fast_math, "fast math", {"to_axis_angle: axis", "near pi", 2, 2, 2}, "rsqrt in normalize"},
+    {build_fast_math, "fast math", {"from_mat3", "tiny angle", 1.75, 1.75, 1.75}, "reciprocals"},
+    {build_fast_math, "fast math", {"from_to", "near parallel", 1.75, 1.75, 1.75}, "rsqrt in normalize"},
+    {build_fast_math, "fast math", {"angle_between", "tiny angle", 1, 1, 1}, "reassociated sums"},
+    {build_fast_math, "fast math", {"angle_between", "near -q", 1, 1, 1}, "reassociated sums"},
+    {build_fast_math, "fast math", {"rotation_spline", "uneven keys", 40, 40, 40}, "reciprocals of the key spacing"},
 };
 
 // Domain descriptions, printed under the table.

@@ -10,8 +10,15 @@ elseif(HAMILTON_BUILD_EXAMPLES)
   file(GLOB _doc_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cpp)
   list(GET _doc_examples 0 _first)
   get_filename_component(_first ${_first} NAME_WE)
+  # Fast math and FMA contraction (-march=native, -ffp-contract=fast) round residues differently:
+  # there the outputs must match with their numbers masked.
+  set(_numbers_may_differ OFF)
+  if(CMAKE_CXX_FLAGS MATCHES "fast-math|Ofast|finite-math|march=native|ffp-contract=fast")
+    set(_numbers_may_differ ON)
+  endif()
   add_test(NAME docs_example_outputs
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DEXAMPLES_DIR=$<TARGET_FILE_DIR:${_first}>
+                   -DNUMBERS_MAY_DIFFER=${_numbers_may_differ}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example-outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/example_outputs.cmake)
   set_tests_properties(docs_example_outputs PROPERTIES LABELS docs TIMEOUT 300)
 endif()

@@ -7,6 +7,8 @@
 #     ```
 # in README.md or docs/*.md must be, character for character, what examples/NAME prints; and every
 # example must have such a block in docs/examples.md. The programs run in WORK (some write files).
+# With -DNUMBERS_MAY_DIFFER=ON (fast-math and FMA builds, whose rounding is not the reference
+# toolchain's) the text must match with every number masked.
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -46,12 +48,25 @@ foreach(page IN LISTS pages)
     if(NOT rc EQUAL 0)
       message(SEND_ERROR "example ${name} failed (${rc})")
       math(EXPR failures "${failures} + 1")
-    elseif(NOT out STREQUAL block)
+    else()
+      # Fast math and FMA contraction round differently from the reference toolchain: there the claim
+      # is that the output is the copy's text with only its numbers changed (each number masked).
+      set(want "${block}")
+      set(got "${out}")
+      if(NUMBERS_MAY_DIFFER)
+        string(REGEX REPLACE "[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?" "#" want "${want}")
+        string(REGEX REPLACE "[-+]?[0-9][0-9.]*(e[-+]?[0-9]+)?" "#" got "${got}")
+      endif()
+    endif()
+    if(NOT rc EQUAL 0)
+    elseif(NOT got STREQUAL want)
       file(WRITE ${WORK}/${name}.expected "${block}")
       file(WRITE ${WORK}/${name}.actual "${out}")
       execute_process(COMMAND diff -u ${WORK}/${name}.expected ${WORK}/${name}.actual OUTPUT_VARIABLE d)
       message(SEND_ERROR "${page_name}: the output of ${name} differs from the copy:\n${d}")
       math(EXPR failures "${failures} + 1")
+    elseif(NUMBERS_MAY_DIFFER)
+      message(STATUS "${page_name}: ${name} matches, numbers masked (a fast-math or FMA build)")
     else()
       message(STATUS "${page_name}: ${name} matches")
     endif()

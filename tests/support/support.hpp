@@ -280,6 +280,47 @@ bool all_nan(const quat<T>& q) {
 
 namespace Catch {
 template <class T>
+struct StringMaker<hamilton::quat<T>>;
+template <class T>
+struct StringMaker<hamilton::vec3<T>>;
+}  // namespace Catch
+
+namespace hamilton::test {
+
+/// Where denormals-are-zero applies: fast math on SSE (float, double; g++ and clang link start-up
+/// code that sets FTZ and DAZ). x87 long double has no such mode.
+template <class T>
+constexpr bool daz_v = HAMILTON_TEST_FAST_MATH && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+
+/// CHECK_THAT(got, is_exactly(want)): got == want in IEEE builds. Under fast math (only there) the
+/// claim is "within fast_math_ulps of want" instead, and says so: 1/sqrt(x) becomes rsqrt(x) and a
+/// Newton step (g++, float) and x / y may become x · (1/y), so a result IEEE gives exactly (a unit
+/// component, a power of two) can be an ulp off.
+template <class V>
+struct exact_matcher : Catch::MatcherBase<V> {
+    V want;
+    double fast_math_ulps;
+    exact_matcher(const V& w, double u) : want(w), fast_math_ulps(u) {}
+    bool match(const V& got) const override {
+        if (!HAMILTON_TEST_FAST_MATH) return got == want;
+        if constexpr (std::is_arithmetic_v<V>) return error_ulps(got, static_cast<long double>(want)) <= fast_math_ulps;
+        else return error_ulps(got, ref(want)) <= fast_math_ulps;
+    }
+    std::string describe() const override {
+        const std::string w = Catch::Detail::stringify(want);
+        if (!HAMILTON_TEST_FAST_MATH) return "== " + w;
+        return "is within " + std::to_string(fast_math_ulps) + " ulps of " + w + " (fast math: rsqrt, reciprocals)";
+    }
+};
+template <class V>
+exact_matcher<V> is_exactly(const V& want, double fast_math_ulps = 1) {
+    return exact_matcher<V>(want, fast_math_ulps);
+}
+
+}  // namespace hamilton::test
+
+namespace Catch {
+template <class T>
 struct StringMaker<hamilton::quat<T>> {
     static std::string convert(const hamilton::quat<T>& q) {
         char b[160];

@@ -130,7 +130,7 @@ euler_core<T> decompose(const quat<T>& q, int a, int b, int c, bool zero_first) 
 template <class T, class Order, class Frame>  // euler_order, euler_frame
 euler_core<T> decompose(const quat<T>& q_any, Order order, Frame frame) noexcept {
     // An exact power-of-two rescaling: the sums w ± q_b of a q near the top of the range overflow.
-    const quat<T> q = q_any * square_scale(max_abs(q_any));
+    const quat<T> q = scaled(q_any, square_scale(max_abs(q_any)));
     const euler_axes ax = axes_of(order);
     if (frame == Frame::intrinsic) return decompose(q, ax.first, ax.second, ax.third, false);
     euler_core<T> r = decompose(q, ax.third, ax.second, ax.first, true);

@@ -128,9 +128,36 @@ constexpr bool less_equal(T a, T b) noexcept {
 #endif
     return a <= b;
 }
+// +inf and a quiet NaN made from their bits where the format is known: clang 18+ warns on
+// numeric_limits' infinity() and quiet_NaN() under -ffinite-math-only (-Wnan-infinity-disabled),
+// which a -Werror consumer building with fast math would turn into an error.
+template <class T>
+constexpr T special_value(bool nan) noexcept {
+#if HAMILTON_DETAIL_HAS_BIT_CAST
+    if constexpr (fp_format<T> == 1) {
+        return __builtin_bit_cast(T, nan ? std::uint32_t{0x7fc00000u} : std::uint32_t{0x7f800000u});
+    } else if constexpr (fp_format<T> == 2) {
+        return __builtin_bit_cast(T, nan ? std::uint64_t{0x7ff8000000000000u} : std::uint64_t{0x7ff0000000000000u});
+    } else if constexpr (fp_format<T> == 3) {
+        x87_image<T> b{};
+        b.significand = nan ? 0xc000000000000000u : 0x8000000000000000u;
+        b.sign_exponent = 0x7fffu;
+        return __builtin_bit_cast(T, b);
+    } else if constexpr (fp_format<T> == 4) {
+        return __builtin_bit_cast(T, binary128_image{0, nan ? 0x7fff800000000000u : 0x7fff000000000000u});
+    } else
+#endif
+    {
+        return nan ? std::numeric_limits<T>::quiet_NaN() : std::numeric_limits<T>::infinity();
+    }
+}
 template <class T>
 constexpr T quiet_nan() noexcept {
-    return std::numeric_limits<T>::quiet_NaN();
+    return special_value<T>(true);
+}
+template <class T>
+constexpr T inf_value() noexcept {
+    return special_value<T>(false);
 }
 // The public hamilton::pi<T> (constants.hpp), under the name the internals use.
 template <class T>

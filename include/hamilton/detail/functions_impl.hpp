@@ -44,7 +44,7 @@ T exp_real(T w) noexcept {
     using lim = std::numeric_limits<T>;
     constexpr T top = static_cast<T>(lim::max_exponent) * ln2<T>;                         // > ln(max)
     constexpr T bottom = static_cast<T>(lim::min_exponent - lim::digits - 1) * ln2<T>;  // < ln(denorm_min)
-    if (w > top) return lim::infinity();  // +inf too
+    if (w > top) return inf_value<T>();  // +inf too
     if (w < bottom) return T(0);          // -inf too
     return std::exp(w);
 }
@@ -124,7 +124,7 @@ T product_mod(T a, T b, T period) noexcept {
 // handles the rest). Never recursive.
 template <class T>
 quat<T> pow_core(const quat<T>& q, T t) noexcept {
-    if (is_zero(max_abs(q))) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(std::numeric_limits<T>::infinity());
+    if (is_zero(max_abs(q))) return t > T(0) ? quat<T>{0, 0, 0, 0} : quat<T>::real(inf_value<T>());
     const vec3<T> v = vector_part(q);
     const T theta = length(v);
     // Polar form rather than exp(t log q): |q|^t by std::pow is accurate to an ulp, whereas rounding

@@ -178,7 +178,7 @@ parse_errc read_real_strto(const char* first, const char* last, T& out) noexcept
 // Reads the unsigned number [first, last) found by scan_number.
 template <class T>
 parse_errc read_real(const char* first, const char* last, T& out) noexcept {
-    if (starts_with(first, last, "inf")) { out = std::numeric_limits<T>::infinity(); return parse_errc::ok; }
+    if (starts_with(first, last, "inf")) { out = inf_value<T>(); return parse_errc::ok; }
     if (starts_with(first, last, "nan")) { out = std::fabs(quiet_nan<T>()); return parse_errc::ok; }
 #if HAMILTON_DETAIL_IO_CHARCONV
     // libstdc++ 12's long double from_chars rejects subnormals; use it only where long double is double.
