@@ -130,18 +130,17 @@ T use_all(std::mt19937& gen) {
     vec3<T> s3[20] = {};
     mat4<T> mats[20] = {};
     const quat_arrays<T> soa{qx, qy, qz, qw}, soa_out{ox, oy, oz, qw};
-    normalize(qa, qo, 20);
-    compose(qa, qb, qo, 20);
-    nlerp(qa, qb, T(0.5), qo, 20);
-    nlerp(qa, qb, ts, qo, 20);
-    slerp(qa, qb, T(0.5), qo, 20);
-    slerp(qa, qb, ts, qo, 20);
-    normalize(soa, soa_out, 20);
-    compose(soa, soa, soa_out, 20);
-    nlerp(soa, soa, T(0.5), soa_out, 20);
-    nlerp(soa, soa, ts, soa_out, 20);
-    slerp(soa, soa, T(0.5), soa_out, 20);
-    slerp(soa, soa, ts, soa_out, 20);
+    // The same six kernels in both layouts (AoS pointers, then quat_arrays).
+    const auto blend_kernels = [&ts](auto in_a, auto in_b, auto result) {
+        normalize(in_a, result, 20);
+        compose(in_a, in_b, result, 20);
+        nlerp(in_a, in_b, T(0.5), result, 20);
+        nlerp(in_a, in_b, ts, result, 20);
+        slerp(in_a, in_b, T(0.5), result, 20);
+        slerp(in_a, in_b, ts, result, 20);
+    };
+    blend_kernels(static_cast<const quat<T>*>(qa), static_cast<const quat<T>*>(qb), qo);
+    blend_kernels(quat_arrays<const T>(soa), quat_arrays<const T>(soa), soa_out);
     rotate(soa, xs, ys, zs, ox, oy, oz, 20);
     to_mat4(qa, pts, mats, 20);
     to_mat4(qa, pts, s1, mats, 20);
