@@ -3,7 +3,8 @@
 // binary, on the same non-identity inputs, at three sizes (L1, L2, memory), float and double.
 // After Catch2's report it prints ns per point and the speed-up over GLM's q * v loop, and with
 // --csv FILE writes the same numbers for bench/plot.sh, --summary FILE the summary text.
-// --quick: few samples, small N (CTest).
+// --quick: few samples, small N (CTest). --ops OP,OP,...: only those rows of the operations table
+// (for instance --ops to_mat3,to_mat4,from_mat3), with their GLM loops and checks.
 #define CATCH_CONFIG_ENABLE_BENCHMARKING
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
@@ -46,6 +47,7 @@ namespace {
 using namespace hamilton;
 
 bool quick_mode = false;
+std::vector<std::string> op_filter;  // --ops; empty: every operation
 
 // The methods, in the order of the summary table.
 const char* const methods[] = {
@@ -110,6 +112,25 @@ const comparison comparisons[] = {
     {"palette 3x4 xyz scale", "hamilton palette 3x4 xyz scale", "glm 3x4 rows xyz loop", kind::kernel,
      22},
 };
+
+// --ops: whether the operation named op is measured, and whether a method (ours or GLM's loop, or a
+// memcpy, which only the batch kernels compare with) belongs to one that is.
+bool op_wanted(const char* op) {
+    return op_filter.empty() || std::find(op_filter.begin(), op_filter.end(), op) != op_filter.end();
+}
+bool method_wanted(const char* method) {
+    if (op_filter.empty()) return true;
+    for (const auto& c : comparisons)
+        if (op_wanted(c.op) && (std::strcmp(c.ours, method) == 0 || std::strcmp(c.glm, method) == 0 ||
+                                (c.copy_half_t && std::strncmp(method, "memcpy", 6) == 0)))
+            return true;
+    return false;
+}
+bool kernels_wanted() {  // a batch kernel (the 4 Mi size) among the measured operations
+    for (const auto& c : comparisons)
+        if (c.k != kind::scalar && op_wanted(c.op)) return true;
+    return false;
+}
 
 // name = "<method> | <type> | <n>"; the listener files each benchmark's median under that key.
 struct result_key {
@@ -346,6 +367,7 @@ void run_ops(const char* type) {
     if (quick_mode) sizes = {1000};
     for (const std::size_t n : sizes) {
         const bool streaming = n > 65536;  // at 4 Mi only the batch kernels (and their copies) run
+        if (streaming && !kernels_wanted()) continue;
         data_set<T> d(n);
         // a[i], b[i]: unrelated unit quaternions (every angle between them); g*: the same values for GLM.
         std::vector<quat<T>> a(d.qs), b(n), nu(n), out(n);
@@ -368,9 +390,11 @@ void run_ops(const char* type) {
         }
         const T t = T(0.3);
         auto run = [&](const char* name, auto&& body) {
+            if (!method_wanted(name)) return;
             BENCHMARK_ADVANCED(bench_name(name, type, n))(Catch::Benchmark::Chronometer meter) { meter.measure(body); };
         };
         auto qcheck = [&](const char* what, auto&& want) {  // hamilton's last output against GLM's
+            if (!op_wanted(what)) return;
             double worst = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 const quat<T> w = want(i);
@@ -564,6 +588,7 @@ void run_ops(const char* type) {
             return gm4[n / 2][1][1] + gm4[n / 2][3][0];
         };
         auto mcheck = [&](const char* what, const T* ours, const T* theirs, std::size_t count) {
+            if (!op_wanted(what)) return;
             double worst = 0;
             for (std::size_t k = 0; k < count; ++k) worst = std::max(worst, std::fabs(double(ours[k] - theirs[k])));
             INFO(what << ": worst difference " << worst);
@@ -832,6 +857,13 @@ int main(int argc, char** argv) {
         if (std::strcmp(argv[i], "--quick") == 0) quick_mode = true;
         else if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) csv_path = argv[++i];
         else if (std::strcmp(argv[i], "--summary") == 0 && i + 1 < argc) summary_path = argv[++i];
+        else if (std::strcmp(argv[i], "--ops") == 0 && i + 1 < argc) {
+            std::string list = argv[++i];
+            for (std::size_t b = 0, e; b <= list.size(); b = e + 1) {
+                e = std::min(list.find(',', b), list.size());
+                if (e > b) op_filter.push_back(list.substr(b, e - b));
+            }
+        }
         else rest.push_back(argv[i]);
     }
     Catch::Session session;
