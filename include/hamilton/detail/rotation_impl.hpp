@@ -101,6 +101,9 @@ namespace detail {
 // component c, the textbook form c = sqrt(t) / 2, others = sum / (4c) is (t, sums) / (4c), so it is
 // (t, sums) normalized: one sqrt and the normalize's divisions, no separate sqrt(t) and 1 / (4c).
 // Returns a unit quaternion with w >= 0.
+// No branch at all: which candidate wins, and whether the result is negated, vary from matrix to
+// matrix, and a mispredicted branch costs more than the arithmetic below (GLM's quat_cast, a
+// four-way branch, goes from 3-4 ns to 12-17 ns a matrix once its inputs no longer repeat).
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
@@ -110,16 +113,24 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T tz = T(1) - m00 - m11 + m22;
     const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
     const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
-    // The largest of tw, tx, ty, tz (the first on ties), chosen by selects, not branches: which one
-    // wins varies from matrix to matrix, and a mispredicted branch costs more than the four candidates.
+    // The largest of tw, tx, ty, tz (the first on ties) as four weights, exactly one of them 1 and
+    // the others 0, and the candidate as their weighted sum: every entry is finite here, so the
+    // products by 0 and 1 are exact and the sum is the chosen candidate (up to the sign of a zero).
     const auto ge = [](T a, T b) { return static_cast<unsigned>(a >= b); };  // 0 or 1, no short circuit
-    const bool pw = (ge(tw, tx) & ge(tw, ty) & ge(tw, tz)) != 0;
-    const bool px = (static_cast<unsigned>(!pw) & ge(tx, ty) & ge(tx, tz)) != 0;
-    const bool py = (static_cast<unsigned>(!pw) & static_cast<unsigned>(!px) & ge(ty, tz)) != 0;
-    const quat<T> c{pw ? d21 : px ? tx : py ? s01 : s02, pw ? d02 : px ? s01 : py ? ty : s12,
-                    pw ? d10 : px ? s02 : py ? s12 : tz, pw ? tw : px ? d21 : py ? d02 : d10};
-    const quat<T> q = normalize(c);
-    return q.w < T(0) ? -q : q;
+    const unsigned pw = ge(tw, tx) & ge(tw, ty) & ge(tw, tz);
+    const unsigned px = (pw ^ 1u) & ge(tx, ty) & ge(tx, tz);
+    const unsigned py = (pw ^ 1u) & (px ^ 1u) & ge(ty, tz);
+    const unsigned pz = (pw | px | py) ^ 1u;
+    const T fw = static_cast<T>(static_cast<int>(pw)), fx = static_cast<T>(static_cast<int>(px));
+    const T fy = static_cast<T>(static_cast<int>(py)), fz = static_cast<T>(static_cast<int>(pz));
+    const quat<T> c{fw * d21 + fx * tx + fy * s01 + fz * s02, fw * d02 + fx * s01 + fy * ty + fz * s12,
+                    fw * d10 + fx * s02 + fy * s12 + fz * tz, fw * tw + fx * d21 + fy * d02 + fz * d10};
+    // w >= 0: c times copysign(1, c.w) (a select or 1 - 2 (c.w < 0) becomes a branch with g++).
+    // The four t sum to 4, so the chosen t >= 1 and 1 <= |c|² <= 64: in range, and this is
+    // normalize(c) without its guard.
+    const quat<T> u = c * std::copysign(T(1), c.w);
+    const T len = std::sqrt(length_squared(u));
+    return {u.x / len, u.y / len, u.z / len, u.w / len};
 }
 
 // try_from_mat3 where a column's |c|² is out of squares_in_range: a zero, non-finite or extreme
