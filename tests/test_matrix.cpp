@@ -182,6 +182,35 @@ TEMPLATE_TEST_CASE("from_mat3 is accurate near a half turn, where the trace form
     }
 }
 
+TEMPLATE_TEST_CASE("from_mat3 takes each of Shepperd's four candidates, with w >= 0 whatever the sign of q.w",
+                   "[matrix][from_mat3]", HAMILTON_REAL_TYPES) {
+    using T = TestType;
+    // q with its largest component in each slot in turn, and q.w of either sign: from_mat3 chooses
+    // the candidate without a branch, so every choice and both signs are checked against q itself.
+    // The other components are small, so any other candidate (t = 4c² of a small c, from 1 ± the
+    // diagonal entries, cancels) would be hundreds of ulps off.
+    const T big = T(0.9);
+    for (int slot = 0; slot < 4; ++slot) {
+        for (const T w_sign : {T(1), T(-1)}) {
+            T v[4] = {T(0.02), T(-0.015), T(0.01), T(0.005)};
+            v[slot] = big;
+            v[3] = w_sign * v[3];
+            const quat<T> q = normalize(quat<T>{v[0], v[1], v[2], v[3]});
+            const quat<T> want = q.w < T(0) ? -q : q;
+            INFO("largest component " << slot << ", q.w " << q.w);
+            const quat<T> got = from_mat3(to_mat3(q));
+            CHECK(got.w >= T(0));
+            CHECK(error_ulps(got, quat<long double>{want.x, want.y, want.z, want.w}) <= ulps::division);
+        }
+    }
+    // Half turns about the axes: w = 0 and ties between two of the four candidates.
+    for (const quat<T>& q : {quat<T>{1, 0, 0, 0}, quat<T>{0, 1, 0, 0}, quat<T>{0, 0, 1, 0}}) {
+        const quat<T> got = from_mat3(to_mat3(q));
+        CHECK(got.w >= T(0));
+        CHECK(rotation_distance(got, q) <= ulps::division * eps<T>);
+    }
+}
+
 TEMPLATE_TEST_CASE("from_mat3 of a drifted or scaled matrix: a unit quaternion near the rotation; GLM's is not unit",
                    "[matrix][from_mat3][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;

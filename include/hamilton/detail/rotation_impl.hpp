@@ -125,12 +125,11 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T fy = static_cast<T>(static_cast<int>(py)), fz = static_cast<T>(static_cast<int>(pz));
     const quat<T> c{fw * d21 + fx * tx + fy * s01 + fz * s02, fw * d02 + fx * s01 + fy * ty + fz * s12,
                     fw * d10 + fx * s02 + fy * s12 + fz * tz, fw * tw + fx * d21 + fy * d02 + fz * d10};
-    // w >= 0: c times copysign(1, c.w) (a select or 1 - 2 (c.w < 0) becomes a branch with g++).
-    // The four t sum to 4, so the chosen t >= 1 and 1 <= |c|² <= 64: in range, and this is
-    // normalize(c) without its guard.
-    const quat<T> u = c * std::copysign(T(1), c.w);
-    const T len = std::sqrt(length_squared(u));
-    return {u.x / len, u.y / len, u.z / len, u.w / len};
+    // c / |c| with w >= 0: the divisor takes the sign of c.w (a select, or 1 - 2 (c.w < 0), becomes a
+    // branch with g++). The four t sum to 4, so the chosen t >= 1 and 1 <= |c|² <= 64: in range, and
+    // this is normalize(c) without its guard, negated where c.w < 0.
+    const T len = std::copysign(std::sqrt(length_squared(c)), c.w);
+    return {c.x / len, c.y / len, c.z / len, c.w / len};
 }
 
 // try_from_mat3 where a column's |c|² is out of squares_in_range: a zero, non-finite or extreme
