@@ -131,7 +131,7 @@ HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) no
     const T n0 = length_squared(m.column(0)), n1 = length_squared(m.column(1)), n2 = length_squared(m.column(2));
     if (static_cast<unsigned>(detail::is_near_unit(n0)) & static_cast<unsigned>(detail::is_near_unit(n1)) &
         static_cast<unsigned>(detail::is_near_unit(n2))) {
-        if (!(determinant(m) > T(0))) return std::nullopt;
+        if (!detail::greater(determinant(m), T(0))) return std::nullopt;
         return detail::shepperd(m);
     }
     return detail::try_from_mat3_scaled(m);

@@ -133,7 +133,7 @@ std::optional<quat<T>> try_from_mat3_guarded(const mat3<T>& m) noexcept {
         if (is_nan(e) || is_inf(e)) return std::nullopt;
     const vec3<T> c0 = normalize(m.column(0)), c1 = normalize(m.column(1)), c2 = normalize(m.column(2));
     const mat3<T> n{c0, c1, c2};
-    if (!(determinant(n) > T(0))) return std::nullopt;  // also catches a zero column
+    if (!greater(determinant(n), T(0))) return std::nullopt;  // also catches a zero column
     return shepperd(n);
 }
 
@@ -145,7 +145,7 @@ HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& 
     const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
     if (squares_in_range(n0) && squares_in_range(n1) && squares_in_range(n2)) {
         const mat3<T> u{a0 / std::sqrt(n0), a1 / std::sqrt(n1), a2 / std::sqrt(n2)};
-        if (!(determinant(u) > T(0))) return std::nullopt;
+        if (!greater(determinant(u), T(0))) return std::nullopt;
         return shepperd(u);
     }
     return try_from_mat3_guarded(m);
