@@ -32,35 +32,21 @@ namespace hamilton {
 template <class T, class S, detail::if_arithmetic<S> = 0>
 inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
-    const T t = static_cast<T>(t_any);
-    // NaN in, NaN out, read from the bits (a == b would otherwise ignore t, and under
-    // -ffinite-math-only the comparisons below could not see a NaN in a or b).
-    if (detail::is_nan(t) || detail::has_nan(unit_a) || detail::has_nan(unit_b)) return detail::nan_quat<T>();
-    const T c = dot(unit_a, unit_b);
-    // Evaluate from the nearer end so both endpoints are exact and the formula is symmetric.
-    const bool from_b = t > T(0.5);
-    const quat<T>& p = from_b ? unit_b : unit_a;
-    const quat<T>& q = from_b ? unit_a : unit_b;
-    const T s = from_b ? T(1) - t : t;
-    if (c < T(0)) {
-        const quat<T> d = q + p;
-        if (d == quat<T>{0, 0, 0, 0}) {  // b = -a exactly: the documented full turn, always from a
-            const quat<T>& a = unit_a;
-            const T h = t * detail::pi<T>;
-            return std::cos(h) * a + std::sin(h) * quat<T>{a.y, -a.x, a.w, -a.z};  // a (cos h + k sin h)
-        }
-        return detail::arc_point(p, d, c, s);
-    }
-    return detail::arc_point(p, q - p, c, s);
+    return detail::slerp_core(unit_a, unit_b, dot(unit_a, unit_b), static_cast<T>(t_any));
 }
 
 /// Spherical linear interpolation along the shortest arc from unit a to unit b (b is negated first
 /// when dot(a, b) < 0, so the result may be -b at t = 1: the same rotation). Constant angular speed,
 /// unit length, exact a at t = 0, accurate to a few ulps at every angle including a ≈ b and a ≈ -b
-/// (no acos, no division by a small sine). t outside [0, 1] extrapolates. NaN in, NaN out.
+/// (no acos of a cosine near 1, no division by a small sine). t outside [0, 1] extrapolates. NaN in,
+/// NaN out.
 template <class T, class S, detail::if_arithmetic<S> = 0>
-inline quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
-    return slerp_no_flip(unit_a, detail::align(unit_a, unit_b), static_cast<T>(t));
+HAMILTON_DETAIL_INLINE quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
+    const T c = dot(unit_a, unit_b);
+    const bool flip = c < T(0);  // detail::align, with the dot product kept
+    const quat<T> b = flip ? -unit_b : unit_b;
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(b));
+    return detail::slerp_core(unit_a, b, flip ? -c : c, static_cast<T>(t));
 }
 
 /// normalize((1 - t) a + t b) with the signs as given (no flip). Not constant speed. a at t = 0 and b

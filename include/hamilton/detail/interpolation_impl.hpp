@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include "fp.hpp"
 #include "functions_impl.hpp"  // product_mod
@@ -26,17 +27,92 @@ namespace detail {
 // a small Ω and the division by sin Ω blows up near Ω = 0 and Ω = π. Instead take e, the part of q
 // orthogonal to p, and write the arc as cos(sΩ) p + sin(sΩ) e / |e|. Forming e from d is exact where
 // it matters: d = q ∓ p has no rounding when q ≈ ±p (Sterbenz), and e = d - (p·d) p then carries
-// relative error ε even when |e| = sin Ω is tiny. Ω = atan2(|e|, c) is accurate at every angle.
-// Returns p exactly when e = 0 with c >= 0 (p = q); the caller handles e = 0 with c < 0 (p = -q).
+// relative error ε even when |e| = sin Ω is tiny. Returns p exactly when e = 0 with c >= 0 (p = q);
+// the caller handles e = 0 with c < 0 (p = -q).
+//
+// This is the general form, for c < 0 (the long way of slerp_no_flip, Ω in (π/2, π]) and for the rare
+// |e| too small to square (arc_point_near's cold path): Ω = atan2(|e|, c) is accurate at every angle.
 // (2 atan(sin Ω / (1 + c)) is cheaper than atan2 but measured 3.15 ulps against slerp's bound of 3
 // over 10^6 float samples; atan2 stays.)
 template <class T>
-inline quat<T> arc_point(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
+quat<T> arc_point(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
     const quat<T> e = d - dot(p, d) * p;
     const T sin_omega = length(e);
     if (is_zero(sin_omega)) return p;
     const T h = s * std::atan2(sin_omega, c);
     return std::cos(h) * p + std::sin(h) * (e / sin_omega);
+}
+template <class T>
+HAMILTON_DETAIL_COLD quat<T> arc_point_cold(const quat<T>& p, const quat<T>& d, T c, T s) noexcept {
+    return arc_point(p, d, c, s);
+}
+
+// sin h and cos h from one call where the C library declares sincos (glibc: g++ turns a sin and a
+// cos of the same argument into that call by itself, clang does not); glibc computes the pair by the
+// same code as sin and cos, so the results are theirs.
+template <class T>
+HAMILTON_DETAIL_INLINE void sin_cos(T h, T& sin_h, T& cos_h) noexcept {
+#if defined(__GLIBC__) && defined(__USE_GNU)  // declared under _GNU_SOURCE, which C++ on glibc sets
+    if constexpr (std::is_same_v<T, float>) {
+        ::sincosf(h, &sin_h, &cos_h);
+    } else if constexpr (std::is_same_v<T, double>) {
+        ::sincos(h, &sin_h, &cos_h);
+    } else {
+        ::sincosl(h, &sin_h, &cos_h);
+    }
+#else
+    sin_h = std::sin(h);
+    cos_h = std::cos(h);
+#endif
+}
+
+// arc_point for c >= 0 (Ω in [0, π/2]: every slerp, and slerp_no_flip's short way), inlined, with
+// one division. Ω = asin(|e|) where |e| < c (Ω < 45°) and acos(c) = π/2 - asin(c) above: each asin
+// argument is then at most √½, where asin is well conditioned (an error δ in |e| or c moves Ω by at
+// most √2 δ); atan2 costs three times as much. Measured by `accuracy --only slerp --samples 1000000`:
+// the same largest errors as atan2 for float and double. |e|² out of range (e = 0, p = q, or |e|
+// below about 2^-50 in float) takes the general form out of line.
+template <class T>
+HAMILTON_DETAIL_INLINE quat<T> arc_point_near(const quat<T>& p, const quat<T>& q, T c, T s) noexcept {
+    const quat<T> d = q - p;
+    const quat<T> e = d - dot(p, d) * p;
+    const T n = length_squared(e);
+    if (!squares_in_range(n)) return arc_point_cold(p, d, c, s);
+    const T sin_omega = std::sqrt(n);
+    // |e| < c, decided without waiting for the square root; a call in each arm, so the compilers
+    // branch rather than select (a select would put the square root before either asin).
+    // Both arguments are at most √½ for unit input; clamped to 1, non-unit input stays finite.
+    const T omega = n < c * c ? std::asin(sin_omega < T(1) ? sin_omega : T(1))
+                              : pi<T> / T(2) - std::asin(c < T(1) ? c : T(1));
+    T sin_h, cos_h;
+    sin_cos(s * omega, sin_h, cos_h);
+    return cos_h * p + (sin_h / sin_omega) * e;
+}
+
+// slerp_no_flip without its precondition check, given c = dot(a, b): the NaN answer, the evaluation
+// from the nearer end (both endpoints exact, the formula symmetric); slerp_far takes c < 0, with the
+// documented full turn for b = -a exactly.
+template <class T>
+quat<T> slerp_far(const quat<T>& unit_a, const quat<T>& p, const quat<T>& q, T c, T s, T t) noexcept {
+    const quat<T> d = q + p;
+    if (d == quat<T>{0, 0, 0, 0}) {  // b = -a exactly: the documented full turn, always from a
+        const quat<T>& a = unit_a;
+        const T h = t * pi<T>;
+        return std::cos(h) * a + std::sin(h) * quat<T>{a.y, -a.x, a.w, -a.z};  // a (cos h + k sin h)
+    }
+    return arc_point(p, d, c, s);
+}
+template <class T>
+HAMILTON_DETAIL_INLINE quat<T> slerp_core(const quat<T>& unit_a, const quat<T>& unit_b, T c, T t) noexcept {
+    // NaN in, NaN out, read from the bits (a == b would otherwise ignore t, and under
+    // -ffinite-math-only the comparisons below could not see a NaN in a or b).
+    if (is_nan(t) || has_nan(unit_a) || has_nan(unit_b)) return nan_quat<T>();
+    const bool from_b = t > T(0.5);
+    const quat<T>& p = from_b ? unit_b : unit_a;
+    const quat<T>& q = from_b ? unit_a : unit_b;
+    const T s = from_b ? T(1) - t : t;
+    if (c < T(0)) return slerp_far(unit_a, p, q, c, s, t);
+    return arc_point_near(p, q, c, s);
 }
 
 // -q when dot(p, q) < 0, else q: the sign of q nearest p.
