@@ -437,3 +437,43 @@ TEST_CASE("random_rotation is uniform over rotations (Kolmogorov-Smirnov) and de
     std::mt19937 g1(5), g2(5);
     CHECK(random_rotation<float>(g1) == random_rotation<float>(g2));
 }
+
+TEMPLATE_TEST_CASE("slerp's two angle formulas meet at 45 degrees: asin(|e|) below, pi/2 - asin(c) above",
+                   "[interpolation][slerp]", HAMILTON_REAL_TYPES) {
+    using T = TestType;
+    rng g(45);
+    // Pairs whose 4-D angle (half the rotation angle) is just below and just above pi/4, where the
+    // switch between the two arguments of asin happens, and in the middle of each side.
+    for (L half : {L(0.3), L(0.785), L(0.78539), L(0.785398), L(0.7853982), L(0.78540), L(0.786), L(1.2)}) {
+        for (int n = 0; n < 50; ++n) {
+            const quat<T> a = random_unit<T>(g), b = turned(g, a, 2 * half);
+            for (T t : ts<T>) {
+                INFO("half angle " << (double)half << ", t = " << t);
+                CHECK(error_ulps(slerp(a, b, t), ref_slerp(a, b, t, true)) <= ulps::arithmetic);
+                CHECK(error_ulps(slerp_no_flip(a, b, t), ref_slerp(a, b, t, false)) <= ulps::arithmetic);
+            }
+        }
+    }
+}
+
+TEMPLATE_TEST_CASE("slerp and nlerp flip b only for dot(a, b) < 0: a zero dot, also -0, keeps b",
+                   "[interpolation][slerp]", HAMILTON_REAL_TYPES) {
+    using T = TestType;
+    const quat<T> a{1, 0, 0, 0};
+    const quat<T> b_plus{0, 1, 0, 0}, b_minus{-T(0), -1, -T(0), -T(0)};  // dot(a, b_minus) is -0
+    const lquat half_plus{std::sqrt(L(0.5)), std::sqrt(L(0.5)), 0, 0}, half_minus{std::sqrt(L(0.5)), -std::sqrt(L(0.5)), 0, 0};
+    CHECK(error_ulps(slerp(a, b_plus, T(0.5)), half_plus) <= ulps::arithmetic);
+    CHECK(error_ulps(nlerp(a, b_plus, T(0.5)), half_plus) <= ulps::arithmetic);
+    if (!HAMILTON_TEST_FAST_MATH) {  // -ffast-math drops the sign of zero
+        REQUIRE(std::signbit(dot(a, b_minus)));
+        CHECK(error_ulps(slerp(a, b_minus, T(0.5)), half_minus) <= ulps::arithmetic);
+        CHECK(error_ulps(nlerp(a, b_minus, T(0.5)), half_minus) <= ulps::arithmetic);
+    }
+    // A negative dot flips: dot(a, b_neg) = -0.6, so nlerp blends a with -b_neg.
+    const quat<T> b_neg{T(-0.6), T(-0.8), 0, 0};
+    const L wx = L(1) - L(b_neg.x), wy = -L(b_neg.y), wl = std::sqrt(wx * wx + wy * wy);
+    const lquat want{wx / wl, wy / wl, 0, 0};
+    CHECK(error_ulps(nlerp(a, b_neg, T(0.5)), want) <= ulps::division);
+    CHECK(same_rotation_ulps(slerp(a, b_neg, T(1)), ref(b_neg)) <= ulps::arithmetic);
+    CHECK(dot(slerp(a, b_neg, T(1)), b_neg) < T(0));  // -b_neg: the shortest arc's end
+}

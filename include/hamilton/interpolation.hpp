@@ -43,10 +43,10 @@ inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_a
 template <class T, class S, detail::if_arithmetic<S> = 0>
 HAMILTON_DETAIL_INLINE quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
     const T c = dot(unit_a, unit_b);
-    const bool flip = c < T(0);  // detail::align, with the dot product kept
-    const quat<T> b = flip ? -unit_b : unit_b;
+    const T sign = detail::flip_sign(c);  // detail::align, with the dot product kept
+    const quat<T> b = unit_b * sign;
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(b));
-    return detail::slerp_core(unit_a, b, flip ? -c : c, static_cast<T>(t));
+    return detail::slerp_core(unit_a, b, c * sign, static_cast<T>(t));
 }
 
 /// normalize((1 - t) a + t b) with the signs as given (no flip). Not constant speed. a at t = 0 and b
@@ -63,8 +63,11 @@ quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noe
 /// b nearest a. Cheaper than slerp, same path, but the angular speed is not constant (it is fastest
 /// at t = 1/2); unit length; a at t = 0 to rounding.
 template <class T, class S, detail::if_arithmetic<S> = 0>
-quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
-    return nlerp_no_flip(unit_a, detail::align(unit_a, unit_b), static_cast<T>(t));
+quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
+    HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
+    const T t = static_cast<T>(t_any);
+    // (t s) b with s = ±1 is t (s b) exactly: the sign of b nearest a goes into the weight.
+    return normalize((T(1) - t) * unit_a + (t * detail::flip_sign(dot(unit_a, unit_b))) * unit_b);
 }
 
 /// The squad control point (Shoemake) of key cur between keys prev and next:

@@ -115,10 +115,17 @@ HAMILTON_DETAIL_INLINE quat<T> slerp_core(const quat<T>& unit_a, const quat<T>& 
     return arc_point_near(p, q, c, s);
 }
 
+// -1 when c < 0, else 1 (c + 0 turns -0 into +0): q * flip_sign(dot(p, q)) is -q or q exactly. The
+// sign bit is copied, not tested, so no compiler branches on it (g++ turns c < 0 ? -1 : 1, and the
+// selected quaternion, into a branch: random for unrelated pairs, a misprediction every other element).
+template <class T>
+inline T flip_sign(T c) noexcept {
+    return std::copysign(T(1), c + T(0));
+}
 // -q when dot(p, q) < 0, else q: the sign of q nearest p.
 template <class T>
-constexpr quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
-    return dot(p, q) < T(0) ? -q : q;
+inline quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
+    return q * flip_sign(dot(p, q));
 }
 
 

@@ -37,9 +37,9 @@ constexpr quat<T> nan_quat() noexcept {
 
 namespace detail {
 // try_normalize where |q|² is out of squares_in_range: NaN, zero, infinite or extreme components.
-// A separate function, so the common-case fast path stays small enough to inline.
+// Out of line and cold, so the common-case fast path stays small enough to inline.
 template <class T>
-std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
+HAMILTON_DETAIL_COLD std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
     if (has_nan(q)) return std::nullopt;
     const T m = max_abs(q);
     if (is_zero(m)) return std::nullopt;
@@ -51,9 +51,9 @@ std::optional<quat<T>> try_normalize_guarded(const quat<T>& q) noexcept {
     const T len = std::sqrt(length_squared(u));
     return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
 }
-// normalize where |q|² is out of squares_in_range.
+// normalize where |q|² is out of squares_in_range (out of line and cold, as above).
 template <class T>
-quat<T> normalize_guarded(const quat<T>& q) noexcept {
+HAMILTON_DETAIL_COLD quat<T> normalize_guarded(const quat<T>& q) noexcept {
     if (has_nan(q)) return nan_quat<T>();
     return try_normalize_guarded(q).value_or(quat<T>{});
 }
