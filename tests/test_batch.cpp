@@ -32,13 +32,18 @@ constexpr bool may_contract = true;
 constexpr bool may_contract = false;
 #endif
 constexpr double contraction_ulps = 2;
+// Fast-math builds (HAMILTON_TEST_FAST_MATH) reassociate the three-term sums of M v (+ t) and pick
+// their own operation order in the vector loop and in the inlined scalar formula, so the same
+// formula gives results within reassociation_ulps of |M| |v| (+ |t|), not the same bits.
+constexpr bool fast_math = HAMILTON_TEST_FAST_MATH != 0;
+constexpr double reassociation_ulps = 2;
 
 const std::size_t sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 31, 33, 1000};
 
 template <class T>
 bool same_bits(T a, T b) {
     if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        return (a == b && std::signbit(a) == std::signbit(b)) || (hamilton::test::is_nan(a) && hamilton::test::is_nan(b));
+        return (a == b && hamilton::test::sign_bit(a) == hamilton::test::sign_bit(b)) || (hamilton::test::is_nan(a) && hamilton::test::is_nan(b));
     else
         return std::memcmp(&a, &b, sizeof(T)) == 0;
 }
@@ -71,11 +76,13 @@ double ulps_of(const vec3<T>& got, const vec3<long double>& want, long double ma
 }
 
 // got and want are the same formula's result: the same bits, or within contraction_ulps of mag
-// where the compiler may fuse multiply-adds differently in different loops.
+// where the compiler may fuse multiply-adds differently in different loops, or within
+// reassociation_ulps under fast math.
 template <class T>
 bool same(const vec3<T>& got, const vec3<T>& want, long double mag) {
-    if (!may_contract) return same_bits(got, want);
-    return same_bits(got, want) || ulps_of(got, ref(want), mag) <= contraction_ulps;
+    if (!may_contract && !fast_math) return same_bits(got, want);
+    const double tolerance = std::max(may_contract ? contraction_ulps : 0.0, fast_math ? reassociation_ulps : 0.0);
+    return same_bits(got, want) || ulps_of(got, ref(want), mag) <= tolerance;
 }
 
 // Elements [1, n] of two structure-of-arrays results are the same (element 0 is front slack);
@@ -249,7 +256,17 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
         } else {
             CHECK(bitwise);
         }
-        CHECK(worst_ref <= ulps::arithmetic);
+        if (fast_math) {
+            // Fast math (recip: g++ normalizes float with rsqrt + one Newton step): random_unit's
+            // q[i] is an ulp or two off unit, and rotate's formula for a non-unit q is
+            // v + |q|² (R v - v), off the rotation by at most 2 |(|q|² - 1)| |v|: that much more.
+            long double unit_slack = 0;
+            for (std::size_t i = 0; i < n; ++i)
+                unit_slack = std::max(unit_slack, std::fabs(length_squared(ref(q[i])) - 1) / (long double)eps<T>);
+            CHECK(worst_ref <= ulps::arithmetic + 2 * static_cast<double>(unit_slack));
+        } else {
+            CHECK(worst_ref <= ulps::arithmetic);
+        }
 
         std::vector<vec3<T>> p(in, in + n);
         rotate(q, p.data(), p.data(), n);

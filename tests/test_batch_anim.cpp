@@ -22,19 +22,28 @@ using namespace hamilton::test;
 namespace {
 
 constexpr long double contraction_ulps = 4;
+// Fast-math builds (HAMILTON_TEST_FAST_MATH) reassociate sums and turn divisions and square roots
+// into reciprocals (rsqrt + one Newton step for g++ float) with each inlining context choosing its
+// own order, so the vector loop and the scalar function agree within reassociation_ulps of the
+// result's magnitude, not bit for bit.
+constexpr bool fast_math = HAMILTON_TEST_FAST_MATH != 0;
+constexpr long double reassociation_ulps = 4;
 
 const std::size_t sizes[] = {0, 1, 2, 15, 16, 17, 31, 33, 64, 1000};
 
 template <class T>
 bool same_value(T a, T b, long double mag) {
-    if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+    // NaN read from the bits: -ffinite-math-only folds std::isnan to false.
+    if (hamilton::test::is_nan(a) || hamilton::test::is_nan(b)) return hamilton::test::is_nan(a) && hamilton::test::is_nan(b);
     bool bits;
     if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        bits = a == b && std::signbit(a) == std::signbit(b);
+        bits = a == b && hamilton::test::sign_bit(a) == hamilton::test::sign_bit(b);
     else
         bits = std::memcmp(&a, &b, sizeof(T)) == 0;
-    if (bits || !target_may_contract) return bits;
-    return std::fabs((long double)a - (long double)b) <= contraction_ulps * mag * (long double)eps<T>;
+    if (bits || (!target_may_contract && !fast_math)) return bits;
+    const long double tolerance = std::max(target_may_contract ? contraction_ulps : 0.0L,
+                                           fast_math ? reassociation_ulps : 0.0L);
+    return std::fabs((long double)a - (long double)b) <= tolerance * mag * (long double)eps<T>;
 }
 template <class T>
 bool same(const quat<T>& a, const quat<T>& b) {
@@ -158,7 +167,7 @@ TEMPLATE_TEST_CASE("batch nlerp and slerp equal nlerp(a[i], b[i], t) and slerp(a
         for (auto* v : {&a, &b})
             for (auto& q : *v) {
                 const T l = length_squared(q);
-                q = std::isfinite(l) && l >= T(1e-4) && l <= T(1e4) ? normalize(q) : nan_q;
+                q = hamilton::test::is_finite(l) && l >= T(1e-4) && l <= T(1e4) ? normalize(q) : nan_q;
             }
         std::vector<T> ts(n + 1);
         for (auto& t : ts) t = uniform<T>(g, T(-0.25), T(1.25));

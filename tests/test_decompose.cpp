@@ -86,7 +86,7 @@ TEMPLATE_TEST_CASE("try_decompose_trs recovers T, R and S, reflections in scale.
     // to_mat4(trs) is constexpr: the default trs is the identity matrix.
     STATIC_REQUIRE(to_mat4(trs<T>{}) == mat4<T>{});
     // The identity and a pure translation.
-    CHECK(try_decompose_trs(mat4<T>{})->rotation == quat<T>{});
+    CHECK(exact_or_recip(try_decompose_trs(mat4<T>{})->rotation, quat<T>{}));  // fast math: recip, the column lengths
     CHECK(try_decompose_trs(mat4<T>(mat3<T>{}, vec3<T>{1, 2, 3}))->translation == vec3<T>{1, 2, 3});
 }
 
@@ -138,9 +138,14 @@ TEMPLATE_TEST_CASE("try_decompose_trs rejects shear, projection, singular and no
     // Tiny and subnormal scales are fine (exact rescaling).
     const T tiny = std::numeric_limits<T>::denorm_min() * T(64);
     const std::optional<trs<T>> dt = try_decompose_trs(compose(vec3<T>{}, quat<T>{}, vec3<T>{tiny, T(1), tiny}));
-    REQUIRE(dt);
-    CHECK(dt->scale.x == tiny);
-    CHECK(dt->rotation == quat<T>{});
+    if (subnormals_read_as_zero<T>) {
+        // Fast math (daz): the subnormal columns read as zero columns: singular.
+        CHECK(!dt);
+    } else {
+        REQUIRE(dt);
+        CHECK(dt->scale.x == tiny);
+        CHECK(dt->rotation == quat<T>{});
+    }
 }
 
 TEST_CASE("try_decompose_trs against GLM's decompose: agreement, and GLM's wrong answers", "[decompose][glm]") {
@@ -182,7 +187,7 @@ TEST_CASE("try_decompose_trs against GLM's decompose: agreement, and GLM's wrong
         const mat4d m = compose(vec3d{}, from_axis_angle(vec3d{0, 0, 1}, 0.5), vec3d{big, big, big});
         const glm_parts p = glm_decompose(m);
         CHECK(p.ok);
-        CHECK(std::isinf(p.scale.x));  // GLM's wrong answer
+        CHECK(hamilton::test::is_inf(p.scale.x));  // GLM's wrong answer
         CHECK(std::fabs(static_cast<L>(glm::length(p.rotation)) - 1) > 0.1L);
         const std::optional<trs<double>> d = try_decompose_trs(m);
         REQUIRE(d);

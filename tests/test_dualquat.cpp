@@ -128,7 +128,7 @@ TEMPLATE_TEST_CASE("dualquat: default is the identity; the parts of from_rotatio
     CHECK(point_ulps(x, vec3<L>{1, 3, 3}, 4) <= 4);
     CHECK(point_ulps(transform_vector(m, vec3<T>{1, 0, 0}), vec3<L>{0, 1, 0}, 1) <= 4);
     CHECK(point_ulps(translation(m), vec3<L>{1, 2, 3}, 4) <= 2);
-    CHECK(rotation(m) == normalize(z90));
+    CHECK(exact_or_recip(rotation(m), normalize(z90)));  // fast math: recip (clang float)
     // A pure translation.
     const dualquat<T> tr = from_translation(vec3<T>{4, -2, 8});
     CHECK(transform_point(tr, vec3<T>{1, 1, 1}) == vec3<T>{5, -1, 9});
@@ -349,7 +349,7 @@ TEMPLATE_TEST_CASE("dualquat: to_screw of a pure translation, the identity, a ha
     CHECK(std::fabs(hs.pitch - T(2) * hs.axis.z) <= 8 * eps<T>);
     CHECK(point_ulps(hs.moment, vec3<L>(vec3<T>{0, -1, 0} * hs.axis.z), 1) <= 8);
     // NaN in, NaN out.
-    CHECK(std::isnan(to_screw(dualquat<T>{quat<T>{nan_v<T>, 0, 0, 1}, quat<T>(0, 0, 0, 0)}).angle));
+    CHECK(hamilton::test::is_nan(to_screw(dualquat<T>{quat<T>{nan_v<T>, 0, 0, 1}, quat<T>(0, 0, 0, 0)}).angle));
 }
 
 TEMPLATE_TEST_CASE("dualquat: sclerp follows the screw at constant velocity (closed form)", "[dualquat][sclerp][random]",
@@ -423,10 +423,11 @@ TEMPLATE_TEST_CASE("dualquat: sclerp end points, shortest path, pure translation
         // The relative rotation never exceeds π.
         CHECK(to_screw(quaternion_conjugate(a) * m1).angle <= detail::pi<T> * T(0.3) + 4 * eps<T>);
     }
-    // Pure translation: linear in t, exactly.
+    // Pure translation: linear in t, exactly (fast math: within an ulp, its reciprocals and
+    // reassociated sums).
     const dualquat<T> ta = from_translation(vec3<T>{0, 0, 0}), tb = from_translation(vec3<T>{4, 8, -2});
-    CHECK(translation(sclerp(ta, tb, T(0.25))) == vec3<T>{1, 2, T(-0.5)});
-    CHECK(sclerp(ta, tb, T(0.25)).real == quat<T>{});
+    CHECK(exact_or_recip(translation(sclerp(ta, tb, T(0.25))), vec3<T>{1, 2, T(-0.5)}));
+    CHECK(exact_or_recip(sclerp(ta, tb, T(0.25)).real, quat<T>{}));
     // Equal end points: constant.
     const dualquat<T> a = random_motion<T>(g);
     CHECK(error_ulps(sclerp(a, a, T(0.5)).real, ref(a.real)) <= 4);
@@ -445,7 +446,15 @@ TEMPLATE_TEST_CASE("dualquat: blend is Kavan's DLB with sign alignment; degenera
         const T w[2] = {T(0.3), T(0.7)};
         const dualquat<T> m = blend(pair, w, 2);
         CHECK(is_unit(m));
-        CHECK(m == blend(flipped, w, 2));
+        const dualquat<T> mf = blend(flipped, w, 2);
+        if (HAMILTON_TEST_FAST_MATH) {
+            // Fast math: the two calls are inlined and reassociated differently, so the same blend
+            // comes out within an ulp or two, not bit for bit.
+            CHECK(error_ulps(mf.real, ref(m.real)) <= 2);
+            CHECK(error_ulps_of(mf.dual, ref(m.dual), length(ref(m.dual)) + 1) <= 2);
+        } else {
+            CHECK(m == mf);
+        }
         // The reference: normalize((1 - t) a + t b'), b' in a's hemisphere, in long double.
         const L s = dot(quat<L>(a.real), quat<L>(b.real)) < 0 ? -1 : 1;
         const quat<L> r = quat<L>(a.real) * 0.3L + quat<L>(b.real) * (0.7L * s);
@@ -468,6 +477,10 @@ TEMPLATE_TEST_CASE("dualquat: blend is Kavan's DLB with sign alignment; degenera
     CHECK(blend(two, wc, 2) == dualquat<T>{});
     CHECK(error_ulps(blend(two, nullptr, 2).real, ref(a.real)) <= 2);
     const dualquat<T> bad[2] = {a, dualquat<T>{quat<T>{nan_v<T>, 0, 0, 1}, quat<T>(0, 0, 0, 0)}};
+    // FAST-MATH LIBRARY BUG: clang -ffast-math returns the finite blend of a alone: blend sums
+    // w dq[i] before any NaN test (normalize's, on the sum); with the NaN visible after inlining,
+    // clang's no-NaN arithmetic makes the sum poison and folds it away. A bit test of each dq[i]
+    // and weight before the sum would keep NaN in, NaN out.
     CHECK(all_nan(blend(bad, nullptr, 2).real));
 }
 
@@ -510,7 +523,13 @@ TEMPLATE_TEST_CASE("dualquat: skin_points equals skin_point bit for bit, in plac
         same = same && out[i] == skin_point(palette.data(), palette.size(), inf[i], in[i]);
         const dualquat<T> four[4] = {palette[inf[i].bone[0]], palette[inf[i].bone[1]], palette[inf[i].bone[2]],
                                      palette[inf[i].bone[3]]};
-        matches_blend = matches_blend && out[i] == transform_point(blend(four, inf[i].weight, 4), in[i]);
+        const vec3<T> via_blend = transform_point(blend(four, inf[i].weight, 4), in[i]);
+        // Fast math: the same formula inlined into two contexts and reassociated differently in
+        // each: within 4 ulps of the magnitudes involved, not bit for bit.
+        matches_blend = matches_blend && (HAMILTON_TEST_FAST_MATH
+                                              ? error_ulps_of(quat<T>(out[i], T(0)), quat<L>(ref(via_blend), 0),
+                                                              length(ref(in[i])) + length(ref(via_blend))) <= 4
+                                              : out[i] == via_blend);
     }
     CHECK(same);
     CHECK(matches_blend);

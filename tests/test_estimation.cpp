@@ -128,8 +128,8 @@ TEMPLATE_TEST_CASE("sym_eigen4: closed forms", "[estimation][eigen]", HAMILTON_A
         T a[4][4] = {};
         a[1][2] = a[2][1] = std::numeric_limits<T>::infinity();
         const auto e = detail::sym_eigen4(a);
-        CHECK(std::isnan(e.values[0]));
-        CHECK(std::isnan(e.vectors[3][3]));
+        CHECK(hamilton::test::is_nan(e.values[0]));
+        CHECK(hamilton::test::is_nan(e.vectors[3][3]));
     }
 }
 
@@ -415,7 +415,7 @@ TEMPLATE_TEST_CASE("align_vectors: degenerate input has the stated results", "[e
     for (const T* w : {w_neg, w_nan, w_inf}) {
         const alignment<T> r = align_vectors(a2, b2, w, 2);
         CHECK(all_nan(r.rotation));
-        CHECK(std::isnan(r.rssd));
+        CHECK(hamilton::test::is_nan(r.rssd));
     }
     const V bad[2] = {x, V{inf_v<T>, 0, 0}};
     CHECK(all_nan(align_vectors(a2, bad, static_cast<const T*>(nullptr), 2).rotation));

@@ -495,9 +495,16 @@ TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "
         // wrong angle depends on how GLM's code is rounded: pi with g++ at baseline x86-64; with FMA
         // contraction (2.73 at -O3 -march=native) and with clang (1.46) another wrong angle. The
         // rebuild check below shows it is a different rotation in every build.
-        if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1f);
-        else CHECK(std::fabs(e.z) == Approx(3.14159265).margin(1e-6));
-        CHECK(glm_rebuild_error(q) > 1e6);  // GLM's triple is a different rotation
+        // Fast math: reassociation may cancel the noise exactly (g++: roll 0, and GLM's triple then
+        // rebuilds q to about 1000 ulps), or leave a wrong angle as in the other builds.
+        if (HAMILTON_TEST_FAST_MATH) {
+            CHECK((e.z == 0.0f || std::fabs(e.z) > 0.1f));
+            CHECK((e.z == 0.0f || glm_rebuild_error(q) > 1e6));
+        } else {
+            if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1f);
+            else CHECK(std::fabs(e.z) == Approx(3.14159265).margin(1e-6));
+            CHECK(glm_rebuild_error(q) > 1e6);  // GLM's triple is a different rotation
+        }
         CHECK(ours_rebuild_error(q) <= rebuild_ulps);
         const auto r = to_euler(q, euler_order::xyz, euler_frame::extrinsic);
         CHECK(r.gimbal_lock);
@@ -513,9 +520,14 @@ TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "
         const quatd q = qd(1, -hd, -2);
         const auto e = glm::eulerAngles(to_glm(q));
         // The same rounding-noise roll: with FMA contraction and with clang another wrong angle (1.83).
-        if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1);
-        else CHECK(std::fabs(e.z) == Approx(3.14159265358979).margin(1e-9));
-        CHECK(glm_rebuild_error(q) > 1e12);
+        if (HAMILTON_TEST_FAST_MATH) {  // as above: the noise may cancel exactly (g++: roll 0)
+            CHECK((e.z == 0.0 || std::fabs(e.z) > 0.1));
+            CHECK((e.z == 0.0 || glm_rebuild_error(q) > 1e12));
+        } else {
+            if (HAMILTON_TEST_FMA || HAMILTON_TEST_CLANG) CHECK(std::fabs(e.z) > 0.1);
+            else CHECK(std::fabs(e.z) == Approx(3.14159265358979).margin(1e-9));
+            CHECK(glm_rebuild_error(q) > 1e12);
+        }
         CHECK(ours_rebuild_error(q) <= rebuild_ulps);
     }
     SECTION("float, 1e-7 rad from lock: GLM's angles are another rotation") {

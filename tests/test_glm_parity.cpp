@@ -14,6 +14,47 @@ namespace ref_ = hamilton::test::reference;
 using lquat = quat<long double>;
 
 namespace {
+
+// Infinities read from the bits: -ffinite-math-only folds x == inf to false.
+template <class T>
+bool is_plus_inf(T x) {
+    return hamilton::test::is_inf(x) && !hamilton::test::sign_bit(x);
+}
+template <class T>
+bool is_minus_inf(T x) {
+    return hamilton::test::is_inf(x) && hamilton::test::sign_bit(x);
+}
+// The value as run-time data, hidden from the optimizer: fast math would otherwise fold GLM's
+// formulas on the test's constants (sqrt(x · x) into |x|, ...), which is not what GLM computes on
+// a game's data. The same value in every build.
+template <class T>
+T opaque(T v) {
+    volatile T copy = v;
+    return copy;
+}
+template <class T>
+quat<T> opaque(const quat<T>& q) {
+    return {opaque(q.x), opaque(q.y), opaque(q.z), opaque(q.w)};
+}
+// GLM's wrong answers on overflow are IEEE infinities and NaN; fast math computes GLM's sqrt and
+// 1/sqrt of inf through reciprocal estimates (recip: g++ float rsqrt + one Newton step, clang float
+// x · rsqrt(x)), where rsqrt(inf) = 0 makes inf · 0 = NaN. Each names its fast-math answers:
+//  - GLM's length of a quaternion whose |q|² overflows: +inf; fast math: +inf or NaN (clang float).
+template <class T>
+bool glm_length_overflow(T l) {
+    return is_plus_inf(l) || (HAMILTON_TEST_FAST_MATH && hamilton::test::is_nan(l));
+}
+//  - GLM's normalize of it: q · (1 / inf) = 0; fast math: each component 0 or NaN (g++ float), or
+//    GLM's identity for a length that is not > 0 (clang float, the length being NaN).
+template <class T>
+bool glm_normalize_overflow(const quat<T>& g) {
+    if (g == quat<T>{0, 0, 0, 0}) return true;
+    if (!HAMILTON_TEST_FAST_MATH) return false;
+    if (g == quat<T>{}) return true;
+    for (const T c : {g.x, g.y, g.z, g.w})
+        if (!(hamilton::test::is_nan(c) || c == T(0))) return false;
+    return true;
+}
 constexpr int n_random = 4000;
 
 template <class T>
@@ -203,8 +244,8 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::sqrt(0) and glm::pow(0, t) are NaN", "[glm][
     using T = TestType;
     using Q = quat<T>;
     const Q zero{0, 0, 0, 0};
-    CHECK(glm_any_nan(glm::sqrt(to_glm(zero))));
-    CHECK(glm_any_nan(glm::pow(to_glm(zero), T(2))));
+    CHECK(glm_any_nan(glm::sqrt(to_glm(opaque(zero)))));
+    CHECK(glm_any_nan(glm::pow(to_glm(opaque(zero)), T(2))));
     CHECK(sqrt(zero) == zero);
     CHECK(pow(zero, 2) == zero);
 }
@@ -216,18 +257,18 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::length overflows and underflows", "[glm][glm
     // Components whose squares overflow (1e30 in float, 1e200 in double) or underflow to 0.
     const T big = std::sqrt(std::numeric_limits<T>::max()) * 100, tiny = std::sqrt(std::numeric_limits<T>::denorm_min()) / 4;
     const Q b{big, big, 0, 0};
-    CHECK(glm::length(to_glm(b)) == inf_v<T>);
+    CHECK(glm_length_overflow(glm::length(to_glm(opaque(b)))));
     CHECK(error_ulps(length(b), ref_::abs(ref(b))) <= ulps::arithmetic);
     // Components whose squares underflow to 0.
     const Q t{tiny, 0, 0, 0};
-    CHECK(glm::length(to_glm(t)) == 0);
-    CHECK(length(t) == tiny);
+    CHECK(glm::length(to_glm(opaque(t))) == 0);
+    CHECK(exact_or_recip(length(t), tiny));  // fast math: recip (clang float sqrt estimate)
     // Squares in the denormals: GLM loses digits.
     const Q d{std::sqrt(std::numeric_limits<T>::min()) / T(1.0e3), 0, 0, 0};
     CHECK(error_ulps(glm::length(to_glm(d)), (long double)d.x) > 100);
     CHECK(length(d) == d.x);
     // The issue's example, in float.
-    CHECK(glm::length(to_glm(quatf{1e30f, 1e30f, 0, 0})) == inf_v<float>);
+    CHECK(glm_length_overflow(glm::length(to_glm(opaque(quatf{1e30f, 1e30f, 0, 0})))));
     CHECK(error_ulps(length(quatf{1e30f, 1e30f, 0, 0}), std::sqrt(2.0L) * 1e30L) <= ulps::arithmetic);
 }
 
@@ -237,18 +278,19 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::normalize of huge gives 0, of tiny gives the
     using Q = quat<T>;
     const T big = std::sqrt(std::numeric_limits<T>::max()) * 100, tiny = std::sqrt(std::numeric_limits<T>::denorm_min()) / 4;
     const Q b{big, big, 0, 0};
-    CHECK(from_glm(glm::normalize(to_glm(b))) == Q{0, 0, 0, 0});
+    CHECK(glm_normalize_overflow(from_glm(glm::normalize(to_glm(opaque(b))))));
     CHECK(error_ulps(normalize(b), lquat{std::sqrt(0.5L), std::sqrt(0.5L), 0, 0}) <= ulps::division);
     const Q m{std::numeric_limits<T>::max(), 0, 0, 0};
-    CHECK(from_glm(glm::normalize(to_glm(m))) == Q{0, 0, 0, 0});
-    CHECK(normalize(m) == Q{1, 0, 0, 0});
+    CHECK(glm_normalize_overflow(from_glm(glm::normalize(to_glm(opaque(m))))));
+    // Exact in IEEE; within an ulp under fast math (recip).
+    CHECK(exact_or_recip(normalize(m), Q{1, 0, 0, 0}));
     // A tiny j: GLM returns the identity 1 (its length underflowed to 0), right j.
     const Q t{0, tiny, 0, 0};
     CHECK(from_glm(glm::normalize(to_glm(t))) == Q{0, 0, 0, 1});
-    CHECK(normalize(t) == Q{0, 1, 0, 0});
+    CHECK(exact_or_recip(normalize(t), Q{0, 1, 0, 0}));
     // The issue's example (0, 0, 0, 1e-30) happens to come out right in GLM too.
     CHECK(from_glm(glm::normalize(to_glm(quatf{0, 0, 0, 1e-30f}))) == quatf{0, 0, 0, 1});
-    CHECK(normalize(quatf{0, 0, 0, 1e-30f}) == quatf{0, 0, 0, 1});
+    CHECK(exact_or_recip(normalize(quatf{0, 0, 0, 1e-30f}), quatf{0, 0, 0, 1}));
 }
 
 TEMPLATE_TEST_CASE("GLM wrong: glm::inverse of huge gives 0, of tiny gives inf and NaN", "[glm][glm_wrong][inverse]",
@@ -264,7 +306,7 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::inverse of huge gives 0, of tiny gives inf a
     const T tiny = std::sqrt(std::numeric_limits<T>::denorm_min()) / 4;
     const Q t{tiny, 0, 0, 0};
     const auto gt = glm::inverse(to_glm(t));
-    CHECK(gt.x == -inf_v<T>);
+    CHECK(is_minus_inf(gt.x));
     CHECK(hamilton::test::is_nan(gt.w));
     CHECK(error_ulps(inverse(t), ref_::inv(ref(t))) <= ulps::division);
 }
@@ -276,12 +318,17 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::log overflows, drops tiny vector parts, pick
     // |q|² overflows: 1e20 + 1e20 i in float. GLM's real part is inf; right ln(√2 · 1e20) = 46.4.
     const T big = std::sqrt(std::numeric_limits<T>::max()) * 100;
     const Q b{big, 0, 0, big};
-    CHECK(glm::log(to_glm(b)).w == inf_v<T>);
+    const T glm_log_w = glm::log(to_glm(opaque(b))).w;
+    // Fast math: +inf, or another wrong value where the optimizer rewrites GLM's formula (clang
+    // float: 48.97 = ln |x|, the w² term lost; 59000 ulps off): more than 1000 ulps off.
+    CAPTURE(glm_log_w);
+    CHECK((is_plus_inf(glm_log_w) ||
+           (HAMILTON_TEST_FAST_MATH && error_ulps(glm_log_w, ref_::log(ref(b)).w) > 1000)));
     CHECK(error_ulps(log(b), ref_::log(ref(b))) <= ulps::transcendental);
     // log(0): GLM (inf, inf, inf, inf); right −inf + 0i, as std::log(0) = −inf.
     const auto g0 = glm::log(to_glm(Q{0, 0, 0, 0}));
-    CHECK(g0.w == inf_v<T>);
-    CHECK(g0.x == inf_v<T>);
+    CHECK(is_plus_inf(g0.w));
+    CHECK(is_plus_inf(g0.x));
     CHECK(log(Q{0, 0, 0, 0}) == Q{0, 0, 0, -inf_v<T>});
     // 1 + εi with ε below epsilon: GLM 0, right ≈ εi.
     const Q near1{eps<T> / 8, 0, 0, 1};

@@ -86,7 +86,10 @@ quat<T> random_text_quat(test::rng& g) {
 // --- Writing ---------------------------------------------------------------------------------
 
 TEST_CASE("to_string writes the document's notation (section 7)", "[io]") {
-    struct row { quatd q; const char* text; };
+    // fast_math_text: what a fast-math build (HAMILTON_TEST_FAST_MATH) may write instead, where the
+    // IEEE claim cannot hold there by design: daz (a subnormal reads as 0 and is left out) or the
+    // sign of a zero (-fno-signed-zeros). nullptr: the IEEE text in every build.
+    struct row { quatd q; const char* text; const char* fast_math_text = nullptr; };
     const row table[] = {
         {{2.5, -5.71, 0, 1}, "1 + 2.5i - 5.71j"},  // the document's example (1, 2.5, -5.71, 0)
         {{}, "1"},
@@ -106,23 +109,33 @@ TEST_CASE("to_string writes the document's notation (section 7)", "[io]") {
         {{0, 0, 0, 123456789012.0}, "123456789012"},
         {{0, 0, 0, 0.1}, "0.1"},
         {{0, 0, 2.0 / 3.0, 0}, "0.6666666666666666k"},
-        {{0, 0, 0, 4.9406564584124654e-324}, "5e-324"},
-        {{0, 0, 0, -0.0}, "-0"},
-        {{-0.0, 0, 0, 1}, "1 - 0i"},
-        {{0, -0.0, 0, 0}, "-0j"},
+        {{0, 0, 0, 4.9406564584124654e-324}, "5e-324", "0"},  // fast math: daz
+        {{0, 0, 0, -0.0}, "-0", "0"},  // fast math: the sign of a zero
+        {{-0.0, 0, 0, 1}, "1 - 0i", "1"},
+        {{0, -0.0, 0, 0}, "-0j", "0"},
         {{inf<double>, 0, 0, 0}, "inf i"},
         {{0, 0, -inf<double>, 2}, "2 - inf k"},
         {{0, 0, 0, -inf<double>}, "-inf"},
         {{0, 0, 0, nan_<double>}, "nan"},
+        // FAST-MATH LIBRARY BUG: g++ -ffast-math writes "nan k": to_chars reads the sign with
+        // std::signbit, which g++ folds to c < 0 under -fno-signed-zeros (false for every NaN).
         {{0, 0, -nan_<double>, 0}, "-nan k"},
         {{nan_<double>, nan_<double>, nan_<double>, nan_<double>}, "nan + nan i + nan j + nan k"},
     };
     for (const row& r : table) {
         CAPTURE(r.text);
-        CHECK(to_string(r.q) == r.text);
         std::ostringstream os;
         os << r.q;
-        CHECK(os.str() == r.text);
+        if (HAMILTON_TEST_FAST_MATH && r.fast_math_text) {
+            // Fast math: daz always gives the short text; a zero's sign may or may not survive.
+            const bool daz_row = hamilton::test::is_subnormal(r.q.w);
+            CAPTURE(r.fast_math_text);
+            CHECK((to_string(r.q) == r.fast_math_text || (!daz_row && to_string(r.q) == r.text)));
+            CHECK((os.str() == r.fast_math_text || (!daz_row && os.str() == r.text)));
+        } else {
+            CHECK(to_string(r.q) == r.text);
+            CHECK(os.str() == r.text);
+        }
     }
 }
 
@@ -133,7 +146,9 @@ TEST_CASE("to_string uses the shortest digits of each precision", "[io]") {
     CHECK(to_string(quatl{0, 0, 0, 0.1L}) == "0.1");
     if (std::numeric_limits<long double>::digits == 64)  // x87 extended
         CHECK(to_string(quatl{0, 0, 0, 1.0L / 3.0L}) == "0.33333333333333333334");
-    CHECK(to_string(quatf{0, 0, 0, std::numeric_limits<float>::denorm_min()}) == "1e-45");
+    // Fast math (daz): the subnormal reads as 0, which is left out.
+    CHECK(to_string(quatf{0, 0, 0, std::numeric_limits<float>::denorm_min()}) ==
+          (test::subnormals_read_as_zero<float> ? "0" : "1e-45"));
     CHECK(to_string(quatd{0, 0, 0, std::numeric_limits<double>::max()}) == "1.7976931348623157e+308");
 }
 
@@ -149,9 +164,12 @@ TEMPLATE_TEST_CASE("to_chars stays within max_chars and reports a short buffer",
     using lim = std::numeric_limits<T>;
     // The longest texts: four coefficients with all digits, the widest exponent, minus signs.
     const T longest = -std::nextafter(lim::min(), T(1)) * (T(1) + lim::epsilon());
+    // Fast math (daz): a subnormal reads as 0 and is left out of the text, so there the longest
+    // tiny coefficient is the smallest normal.
+    const T tiniest = test::subnormals_read_as_zero<T> ? -lim::min() : -lim::denorm_min();
     const quat<T> worst[] = {{longest, longest, longest, longest},
                              {-lim::max() / 3, -lim::max() / 3, -lim::max() / 3, -lim::max() / 3},
-                             {-nan_<T>, -inf<T>, -lim::denorm_min(), -lim::min() * 3}};
+                             {-nan_<T>, -inf<T>, tiniest, -lim::min() * 3}};
     for (const quat<T>& q : worst) {
         char buf[max_chars<T>];
         const std::to_chars_result r = to_chars(buf, buf + sizeof buf, q);
@@ -222,25 +240,26 @@ TEST_CASE("from_string reads the notation with any spacing and term order", "[io
 }
 
 TEST_CASE("from_string keeps the sign of zero and of NaN", "[io]") {
+    // The sign read from the bits (test::sign_bit): g++ folds std::signbit to x < 0 under fast math.
     const auto a = from_string("-0");
     REQUIRE(a);
-    CHECK(std::signbit(a.value->w));
+    CHECK(test::sign_bit(a.value->w));
     const auto b = from_string("1 - 0i + 0j");
     REQUIRE(b);
-    CHECK(std::signbit(b.value->x));
-    CHECK(!std::signbit(b.value->y));
-    CHECK(!std::signbit(b.value->z));  // a coordinate left out is +0
+    CHECK(test::sign_bit(b.value->x));
+    CHECK(!test::sign_bit(b.value->y));
+    CHECK(!test::sign_bit(b.value->z));  // a coordinate left out is +0
     const auto c = from_string("nan - nan k");
     REQUIRE(c);
     CHECK(hamilton::test::is_nan(c.value->w));
-    CHECK(!std::signbit(c.value->w));
+    CHECK(!test::sign_bit(c.value->w));
     CHECK(hamilton::test::is_nan(c.value->z));
-    CHECK(std::signbit(c.value->z));
+    CHECK(test::sign_bit(c.value->z));
     const auto d = from_string("(-0, 0, -nan, 1)");
     REQUIRE(d);
-    CHECK(std::signbit(d.value->w));
+    CHECK(test::sign_bit(d.value->w));
     CHECK(hamilton::test::is_nan(d.value->y));
-    CHECK(std::signbit(d.value->y));
+    CHECK(test::sign_bit(d.value->y));
 }
 
 TEST_CASE("from_string reads each precision, with float-specific ranges", "[io]") {
@@ -422,7 +441,7 @@ TEMPLATE_TEST_CASE("the tuple form round-trips too", "[io][roundtrip]", HAMILTON
         for (int i = 0; i < 4; ++i) {
             const std::to_chars_result r = to_chars(buf, buf + sizeof buf, quat<T>{0, 0, 0, c[i]});
             std::string t(buf, r.ptr);
-            if (t == "0" && std::signbit(c[i])) t = "-0";
+            if (t == "0" && test::sign_bit(c[i])) t = "-0";
             s += t + (i < 3 ? ", " : ")");
         }
         CAPTURE(s);
@@ -446,9 +465,15 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
         CAPTURE(s);
         REQUIRE(detail::scan_number(buf, w.ptr) == w.ptr);
         T back{};
-        REQUIRE(detail::read_real_strto(buf, w.ptr, back) == parse_errc::ok);
-        REQUIRE(back == v);
-        REQUIRE(std::signbit(back) == std::signbit(v));
+        if (test::subnormals_read_as_zero<T> && test::is_subnormal(v)) {
+            // Fast math (daz): strtod's subnormal result reads as 0, and a nonzero text that reads
+            // as 0 is out of range.
+            REQUIRE(detail::read_real_strto(buf, w.ptr, back) == parse_errc::out_of_range);
+        } else {
+            REQUIRE(detail::read_real_strto(buf, w.ptr, back) == parse_errc::ok);
+            REQUIRE(back == v);
+            REQUIRE(test::sign_bit(back) == test::sign_bit(v));
+        }
 #if HAMILTON_DETAIL_IO_CHARCONV
         // Where both exist, the fallback writes as few significant digits as std::to_chars.
         char ref[detail::max_number_chars<T> + 1];
@@ -465,7 +490,10 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
         const int ours = digits(buf, w.ptr), theirs = digits(ref, r.ptr);
         CAPTURE(std::string(ref, r.ptr));
         // Trailing zeros that %g drops but to_chars keeps in fixed notation ("1e+20" vs "100000...").
-        REQUIRE(ours <= std::max(theirs, 1));
+        // Fast math (daz): std::to_chars compares the subnormal with 0 and writes "0", where printf
+        // reads its bits and writes its digits.
+        const bool daz_zero = test::subnormals_read_as_zero<T> && test::is_subnormal(v) && std::string(ref, r.ptr) == "0";
+        REQUIRE((daz_zero || ours <= std::max(theirs, 1)));
 #endif
     }
     // Shortest, not max_digits10: "%.17g" of 0.1 would be 0.10000000000000001.
@@ -488,7 +516,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
     using T = TestType;
     test::rng g(99);
     char text[64];
-    int subnormal = 0, out_of_range = 0;
+    int subnormal = 0, out_of_range = 0, daz_subnormal = 0;
     for (int n = 0; n < 20000; ++n) {
         // Random digits, point and exponent around the type's range (including its edges).
         const int len = static_cast<int>(g() % 25) + 1;
@@ -512,6 +540,8 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
         if (hamilton::test::is_inf(direct) || (direct == T(0) && nonzero_digits)) {
             REQUIRE(ours == parse_errc::out_of_range);
             ++out_of_range;
+            // Fast math (daz): strtod's subnormal result compares equal to 0 here.
+            daz_subnormal += test::subnormals_read_as_zero<T> && test::is_subnormal(direct);
         } else {
             REQUIRE(ours == parse_errc::ok);
             REQUIRE(a == direct);
@@ -522,12 +552,20 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
             T b{};
             const std::from_chars_result theirs = std::from_chars(text, text + k, b);
             REQUIRE(theirs.ptr == text + k);
-            REQUIRE((theirs.ec == std::errc::result_out_of_range) == (ours == parse_errc::out_of_range));
-            if (ours == parse_errc::ok) REQUIRE(a == b);
+            if (test::subnormals_read_as_zero<T> && test::is_subnormal(b)) {
+                // Fast math (daz): from_chars builds the subnormal from the digits; ours is out of range
+                // (above).
+                REQUIRE(theirs.ec == std::errc());
+                REQUIRE(ours == parse_errc::out_of_range);
+            } else {
+                REQUIRE((theirs.ec == std::errc::result_out_of_range) == (ours == parse_errc::out_of_range));
+                if (ours == parse_errc::ok) REQUIRE(a == b);
+            }
         }
 #endif
     }
-    CHECK(subnormal > 20);
+    // Fast math (daz): the subnormal texts are the out-of-range ones whose strtod value is subnormal.
+    CHECK((test::subnormals_read_as_zero<T> ? daz_subnormal : subnormal) > 20);
     CHECK(out_of_range > 50);  // both ends of the exponent range are reached
     T z{};
     const std::string_view zero = "0.000e-99999";
@@ -587,7 +625,7 @@ TEST_CASE("operator>> reads successive quaternions from a stream", "[io][stream]
     CHECK(c == quatd{1, 0, 0, 0});
     CHECK(d == quatd{-2.5e-3, 1, 0, 1});
     CHECK(e == quatd{0, 0, 5, -0.0});
-    CHECK(std::signbit(e.w));
+    CHECK(test::sign_bit(e.w));  // from the bits: g++ folds std::signbit to x < 0 under fast math
     CHECK(!(is >> f));
     CHECK(is.eof());
     quatd g{1, 2, 3, 4};

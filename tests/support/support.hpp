@@ -302,3 +302,55 @@ struct StringMaker<hamilton::vec3<T>> {
     }
 };
 }  // namespace Catch
+
+// Fast-math helpers: what a test reads from the bits where -ffast-math would fold the library call.
+namespace hamilton::test {
+/// The sign bit of v, read from the bits: g++ folds std::signbit(v) to v < 0 under
+/// -fno-signed-zeros (part of -ffast-math), which says + for -0 and for every NaN.
+template <class T>
+bool sign_bit(T v) {
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, &v, sizeof v);
+    constexpr int digits = std::numeric_limits<T>::digits;
+    static_assert(digits == 24 || digits == 53 || digits == 64 || digits == 113, "IEEE or x87 format expected");
+    // Little-endian: the sign is the top bit of the last byte of the value (byte 9 of x87's 10).
+    constexpr std::size_t top = digits == 64 ? 9 : sizeof(T) - 1;
+    return (raw[top] & 0x80u) != 0;
+}
+/// A subnormal v (nonzero, below the smallest normal), read from the bits: under denormals-are-zero
+/// v == 0 and std::fabs(v) < min cannot tell it from a zero.
+template <class T>
+bool is_subnormal(T v) {
+    if (classify_bits(v) != fp_kind::finite) return false;
+    unsigned char raw[sizeof(T)];
+    std::memcpy(raw, &v, sizeof v);
+    raw[std::numeric_limits<T>::digits == 64 ? 9 : sizeof(T) - 1] &= 0x7fu;  // |v|
+    bool nonzero = false;
+    for (std::size_t i = 0; i < (std::numeric_limits<T>::digits == 64 ? 10 : sizeof(T)); ++i) nonzero = nonzero || raw[i];
+    // The bits of |v| below those of the smallest normal, compared as integers byte by byte.
+    const T m = std::numeric_limits<T>::min();
+    unsigned char mraw[sizeof(T)];
+    std::memcpy(mraw, &m, sizeof m);
+    for (std::size_t i = (std::numeric_limits<T>::digits == 64 ? 10 : sizeof(T)); i-- > 0;)
+        if (raw[i] != mraw[i]) return nonzero && raw[i] < mraw[i];
+    return false;
+}
+/// Where a subnormal float or double reads as 0 (and a subnormal result is 0): fast-math builds,
+/// whose start-up code sets flush-to-zero and denormals-are-zero for SSE. x87 long double has neither.
+template <class T>
+constexpr bool subnormals_read_as_zero =
+    HAMILTON_TEST_FAST_MATH && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+}  // namespace hamilton::test
+
+namespace hamilton::test {
+/// A result IEEE arithmetic gives exactly (a unit component, an identity): equal to want, or under
+/// fast math (recip: g++ computes a float 1/sqrt(x) as rsqrt(x) and one Newton step, and x / y may
+/// become x · (1/y)) within `ulps` of want's magnitude.
+/// V is T, quat<T> or vec3<T>.
+template <class V>
+bool exact_or_recip(const V& got, const V& want, double ulps = 1) {
+    if (!HAMILTON_TEST_FAST_MATH) return got == want;
+    if constexpr (std::is_floating_point_v<V>) return error_ulps(got, static_cast<long double>(want)) <= ulps;
+    else return error_ulps(got, ref(want)) <= ulps;
+}
+}  // namespace hamilton::test
