@@ -472,10 +472,7 @@ TEMPLATE_TEST_CASE("dualquat: blend is Kavan's DLB with sign alignment; degenera
     CHECK(blend(two, wc, 2) == dualquat<T>{});
     CHECK(error_ulps(blend(two, nullptr, 2).real, ref(a.real)) <= 2);
     const dualquat<T> bad[2] = {a, dualquat<T>{quat<T>{nan_v<T>, 0, 0, 1}, quat<T>(0, 0, 0, 0)}};
-    // FAST-MATH LIBRARY BUG: clang -ffast-math returns the finite blend of a alone: blend sums
-    // w dq[i] before any NaN test (normalize's, on the sum); with the NaN visible after inlining,
-    // clang's no-NaN arithmetic makes the sum poison and folds it away. A bit test of each dq[i]
-    // and weight before the sum would keep NaN in, NaN out.
+    // Fast math too: blend tests its input for NaN itself there (clang folded a visible NaN away).
     CHECK(all_nan(blend(bad, nullptr, 2).real));
 }
 

@@ -117,8 +117,7 @@ TEST_CASE("to_string writes the document's notation (section 7)", "[io]") {
         {{0, 0, -inf<double>, 2}, "2 - inf k"},
         {{0, 0, 0, -inf<double>}, "-inf"},
         {{0, 0, 0, nan_<double>}, "nan"},
-        // FAST-MATH LIBRARY BUG: g++ -ffast-math writes "nan k": to_chars reads the sign with
-        // std::signbit, which g++ folds to c < 0 under -fno-signed-zeros (false for every NaN).
+        // The sign of a NaN is read from its bits (g++ folds std::signbit to c < 0 under fast math).
         {{0, 0, -nan_<double>, 0}, "-nan k"},
         {{nan_<double>, nan_<double>, nan_<double>, nan_<double>}, "nan + nan i + nan j + nan k"},
     };

@@ -275,6 +275,14 @@ template <class T>
 inline dualquat<T> blend(const dualquat<T>* dq, const typename dualquat<T>::value_type* weights_or_null,
                          std::size_t n) noexcept {
     if (n == 0) return {};
+#if HAMILTON_DETAIL_FAST_MATH
+    // Under fast math the compiler may fold a NaN it can see out of the sum below (clang did, for a
+    // NaN bone known after inlining), so NaN input is caught here; IEEE arithmetic propagates it.
+    for (std::size_t i = 0; i < n; ++i)
+        if (detail::has_nan(dq[i].real) || detail::has_nan(dq[i].dual) ||
+            (weights_or_null && detail::is_nan(weights_or_null[i])))
+            return {detail::nan_quat<T>(), detail::nan_quat<T>()};
+#endif
     quat<T> r{T(0), T(0), T(0), T(0)}, d{T(0), T(0), T(0), T(0)};
     for (std::size_t i = 0; i < n; ++i) {
         const T w0 = weights_or_null ? weights_or_null[i] : T(1);

@@ -113,7 +113,7 @@ It put_number(It out, T v, const format_spec& spec) {
         return std::copy(buf, r.ptr, out);
     }
     if (!detail::is_finite(v)) {
-        if (std::signbit(v)) *out++ = '-';
+        if (detail::sign_bit(v)) *out++ = '-';
         return put_text(out, detail::is_nan(v) ? "nan" : "inf");
     }
     // printf's conversions are the standard's definition of e, f and g; the locale's decimal point
@@ -139,7 +139,7 @@ It put_quat(It out, const quat<T>& q, const format_spec& spec) {
     static constexpr const char* unit[4] = {"", "i", "j", "k"};
     bool any = false;
     for (int n = 0; n < 4; ++n) {
-        const bool neg = std::signbit(coord[n]);
+        const bool neg = detail::sign_bit(coord[n]);
         if (detail::is_zero(coord[n]) && !neg) continue;
         out = put_text(out, any ? (neg ? " - " : " + ") : (neg ? "-" : ""));
         any = true;

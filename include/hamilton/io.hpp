@@ -62,7 +62,7 @@ std::to_chars_result to_chars(char* first, char* last, const quat<T>& q) noexcep
     bool any = false;
     for (int n = 0; n < 4 && out.ok; ++n) {
         const T c = coord[n];
-        const bool neg = std::signbit(c);
+        const bool neg = detail::sign_bit(c);
         if (detail::is_zero(c) && !neg) continue;  // +0 is left out
         if (any) out.put(neg ? " - " : " + ");
         else if (neg) out.put('-');

@@ -84,6 +84,25 @@ constexpr int nonfinite_kind(T v) noexcept {
         return v == std::numeric_limits<T>::infinity() || v == -std::numeric_limits<T>::infinity() ? 1 : 0;
     }
 }
+// The sign bit, read from the bits: under -fno-signed-zeros (fast math) g++ folds std::signbit(x)
+// into x < 0, which is false for -0 and for every NaN, and the text functions print both signs.
+template <class T>
+constexpr bool sign_bit(T v) noexcept {
+#if HAMILTON_DETAIL_HAS_BIT_CAST
+    if constexpr (fp_format<T> == 1) {
+        return (__builtin_bit_cast(std::uint32_t, v) >> 31) != 0;
+    } else if constexpr (fp_format<T> == 2) {
+        return (__builtin_bit_cast(std::uint64_t, v) >> 63) != 0;
+    } else if constexpr (fp_format<T> == 3) {
+        return (__builtin_bit_cast(x87_image<T>, v).sign_exponent & 0x8000u) != 0;
+    } else if constexpr (fp_format<T> == 4) {
+        return (__builtin_bit_cast(binary128_image, v).high >> 63) != 0;
+    } else
+#endif
+    {
+        return std::signbit(v);
+    }
+}
 template <class T>
 constexpr bool is_nan(T v) noexcept {
     return nonfinite_kind(v) == 2;

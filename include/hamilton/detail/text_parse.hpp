@@ -309,7 +309,7 @@ parse_outcome<T> parse(const char* first, const char* last) noexcept {
 // Same bits for text purposes: equal with the same sign, or both NaN with the same sign.
 template <class T>
 bool same_text_value(T a, T b) noexcept {
-    if (std::signbit(a) != std::signbit(b)) return false;
+    if (sign_bit(a) != sign_bit(b)) return false;
     return detail::equal(a, b) || (detail::is_nan(a) && detail::is_nan(b));
 }
 
