@@ -138,7 +138,7 @@ TEMPLATE_TEST_CASE("try_decompose_trs rejects shear, projection, singular and no
     // Tiny and subnormal scales are fine (exact rescaling).
     const T tiny = std::numeric_limits<T>::denorm_min() * T(64);
     const std::optional<trs<T>> dt = try_decompose_trs(compose(vec3<T>{}, quat<T>{}, vec3<T>{tiny, T(1), tiny}));
-    if (subnormals_read_as_zero<T>) {
+    if (daz_v<T>) {
         // Fast math (daz): the subnormal columns read as zero columns: singular.
         CHECK(!dt);
     } else {

@@ -147,7 +147,7 @@ TEST_CASE("to_string uses the shortest digits of each precision", "[io]") {
         CHECK(to_string(quatl{0, 0, 0, 1.0L / 3.0L}) == "0.33333333333333333334");
     // Fast math (daz): the subnormal reads as 0, which is left out.
     CHECK(to_string(quatf{0, 0, 0, std::numeric_limits<float>::denorm_min()}) ==
-          (test::subnormals_read_as_zero<float> ? "0" : "1e-45"));
+          (test::daz_v<float> ? "0" : "1e-45"));
     CHECK(to_string(quatd{0, 0, 0, std::numeric_limits<double>::max()}) == "1.7976931348623157e+308");
 }
 
@@ -165,7 +165,7 @@ TEMPLATE_TEST_CASE("to_chars stays within max_chars and reports a short buffer",
     const T longest = -std::nextafter(lim::min(), T(1)) * (T(1) + lim::epsilon());
     // Fast math (daz): a subnormal reads as 0 and is left out of the text, so there the longest
     // tiny coefficient is the smallest normal.
-    const T tiniest = test::subnormals_read_as_zero<T> ? -lim::min() : -lim::denorm_min();
+    const T tiniest = test::daz_v<T> ? -lim::min() : -lim::denorm_min();
     const quat<T> worst[] = {{longest, longest, longest, longest},
                              {-lim::max() / 3, -lim::max() / 3, -lim::max() / 3, -lim::max() / 3},
                              {-nan_<T>, -inf<T>, tiniest, -lim::min() * 3}};
@@ -464,7 +464,7 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
         CAPTURE(s);
         REQUIRE(detail::scan_number(buf, w.ptr) == w.ptr);
         T back{};
-        if (test::subnormals_read_as_zero<T> && test::is_subnormal(v)) {
+        if (test::daz_v<T> && test::is_subnormal(v)) {
             // Fast math (daz): strtod's subnormal result reads as 0, and a nonzero text that reads
             // as 0 is out of range.
             REQUIRE(detail::read_real_strto(buf, w.ptr, back) == parse_errc::out_of_range);
@@ -491,7 +491,7 @@ TEMPLATE_TEST_CASE("the printf/strtod fallback round-trips the same bits", "[io]
         // Trailing zeros that %g drops but to_chars keeps in fixed notation ("1e+20" vs "100000...").
         // Fast math (daz): std::to_chars compares the subnormal with 0 and writes "0", where printf
         // reads its bits and writes its digits.
-        const bool daz_zero = test::subnormals_read_as_zero<T> && test::is_subnormal(v) && std::string(ref, r.ptr) == "0";
+        const bool daz_zero = test::daz_v<T> && test::is_subnormal(v) && std::string(ref, r.ptr) == "0";
         REQUIRE((daz_zero || ours <= std::max(theirs, 1)));
 #endif
     }
@@ -540,7 +540,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
             REQUIRE(ours == parse_errc::out_of_range);
             ++out_of_range;
             // Fast math (daz): strtod's subnormal result compares equal to 0 here.
-            daz_subnormal += test::subnormals_read_as_zero<T> && test::is_subnormal(direct);
+            daz_subnormal += test::daz_v<T> && test::is_subnormal(direct);
         } else {
             REQUIRE(ours == parse_errc::ok);
             REQUIRE(a == direct);
@@ -551,7 +551,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
             T b{};
             const std::from_chars_result theirs = std::from_chars(text, text + k, b);
             REQUIRE(theirs.ptr == text + k);
-            if (test::subnormals_read_as_zero<T> && test::is_subnormal(b)) {
+            if (test::daz_v<T> && test::is_subnormal(b)) {
                 // Fast math (daz): from_chars builds the subnormal from the digits; ours is out of range
                 // (above).
                 REQUIRE(theirs.ec == std::errc());
@@ -564,7 +564,7 @@ TEMPLATE_TEST_CASE("the strtod reader agrees with strtod on the raw text, and wi
 #endif
     }
     // Fast math (daz): the subnormal texts are the out-of-range ones whose strtod value is subnormal.
-    CHECK((test::subnormals_read_as_zero<T> ? daz_subnormal : subnormal) > 20);
+    CHECK((test::daz_v<T> ? daz_subnormal : subnormal) > 20);
     CHECK(out_of_range > 50);  // both ends of the exponent range are reached
     T z{};
     const std::string_view zero = "0.000e-99999";

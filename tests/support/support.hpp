@@ -42,6 +42,11 @@
 #else
 #define HAMILTON_TEST_FAST_MATH 0
 #endif
+#if defined(__FAST_MATH__) && (defined(__x86_64__) || defined(__i386__))
+#define HAMILTON_TEST_DAZ 1
+#else
+#define HAMILTON_TEST_DAZ 0
+#endif
 #if defined(__FMA__) || defined(__aarch64__) || defined(__FP_FAST_FMA)
 #define HAMILTON_TEST_FMA 1
 #else
@@ -287,10 +292,14 @@ struct StringMaker<hamilton::vec3<T>>;
 
 namespace hamilton::test {
 
-/// Where denormals-are-zero applies: fast math on SSE (float, double; g++ and clang link start-up
-/// code that sets FTZ and DAZ). x87 long double has no such mode.
+/// Where denormals-are-zero applies: -ffast-math or -Ofast on SSE (float, double; g++ and clang link
+/// start-up code that sets FTZ and DAZ; -ffinite-math-only alone does not). x87 long double has no
+/// such mode.
 template <class T>
-constexpr bool daz_v = HAMILTON_TEST_FAST_MATH && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+constexpr bool daz_v = HAMILTON_TEST_DAZ && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
+
+template <class V>
+bool exact_or_recip(const V& got, const V& want, double ulps = 1);
 
 /// CHECK_THAT(got, is_exactly(want)): got == want in IEEE builds. Under fast math (only there) the
 /// claim is "within fast_math_ulps of want" instead, and says so: 1/sqrt(x) becomes rsqrt(x) and a
@@ -302,9 +311,7 @@ struct exact_matcher : Catch::MatcherBase<V> {
     double fast_math_ulps;
     exact_matcher(const V& w, double u) : want(w), fast_math_ulps(u) {}
     bool match(const V& got) const override {
-        if (!HAMILTON_TEST_FAST_MATH) return got == want;
-        if constexpr (std::is_arithmetic_v<V>) return error_ulps(got, static_cast<long double>(want)) <= fast_math_ulps;
-        else return error_ulps(got, ref(want)) <= fast_math_ulps;
+        return exact_or_recip(got, want, fast_math_ulps);
     }
     std::string describe() const override {
         const std::string w = Catch::Detail::stringify(want);
@@ -372,11 +379,6 @@ bool is_subnormal(T v) {
         if (raw[i] != mraw[i]) return nonzero && raw[i] < mraw[i];
     return false;
 }
-/// Where a subnormal float or double reads as 0 (and a subnormal result is 0): fast-math builds,
-/// whose start-up code sets flush-to-zero and denormals-are-zero for SSE. x87 long double has neither.
-template <class T>
-constexpr bool subnormals_read_as_zero =
-    HAMILTON_TEST_FAST_MATH && std::numeric_limits<T>::digits <= std::numeric_limits<double>::digits;
 }  // namespace hamilton::test
 
 namespace hamilton::test {
@@ -385,7 +387,7 @@ namespace hamilton::test {
 /// become x · (1/y)) within `ulps` of want's magnitude.
 /// V is T, quat<T> or vec3<T>.
 template <class V>
-bool exact_or_recip(const V& got, const V& want, double ulps = 1) {
+bool exact_or_recip(const V& got, const V& want, double ulps) {
     if (!HAMILTON_TEST_FAST_MATH) return got == want;
     if constexpr (std::is_floating_point_v<V>) return error_ulps(got, static_cast<long double>(want)) <= ulps;
     else return error_ulps(got, ref(want)) <= ulps;
