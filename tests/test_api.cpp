@@ -80,7 +80,7 @@ TEST_CASE("scalar parameters of the rigid-motion functions are converted to T, n
     const float times_f[] = {0, 1, 3};
     CHECK(rotation_spline(keys_f, times_f, 3, 1.5) == rotation_spline(keys_f, times_f, 3, 1.5f));
     const dualquatf p = from_rotation_translation(b, vec3f{1, 2, 3}), q = from_translation(vec3f{0, 1, 0});
-    CHECK(sclerp(p, q, 0.5) == sclerp(p, q, 0.5f));
+    CHECK_THAT(sclerp(p, q, 0.5), hamilton::test::is_exactly(sclerp(p, q, 0.5f)));  // bit for bit in IEEE builds
     CHECK(is_unit(p, 1e-5) == is_unit(p, 1e-5f));
     const mat4f m = to_mat4(p);
     CHECK(try_from_mat4(m, 1e-3)->real == try_from_mat4(m, 1e-3f)->real);

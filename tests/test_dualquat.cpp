@@ -151,7 +151,8 @@ TEMPLATE_TEST_CASE("dualquat: transform_point, translation and to_mat4 against l
         w_point.add(point_ulps(transform_point(dq, p), apply_ref(m, p), mag(p) + mag(t)), q);
         w_trans.add(point_ulps(translation(dq), vec3<L>(t), mag(t)), q);
         w_mat.add(error_ulps(to_mat4(dq), m), q);
-        CHECK(to_mat4(dq) == mat4<T>(to_mat3(dq.real), translation(dq)));  // the rotation's to_mat4, bit for bit
+        // The rotation's to_mat4, bit for bit (within an ulp under fast math: two inlining contexts).
+        CHECK_THAT(to_mat4(dq), is_exactly(mat4<T>(to_mat3(dq.real), translation(dq))));
         w_rot.add(point_ulps(transform_vector(dq, p), apply_ref(ref_rigid(q, vec3<T>{}), p), mag(p)), q);
     }
     HAMILTON_CHECK_WORSTS(dq_ulps::point, w_point, w_trans, w_rot);
@@ -407,7 +408,7 @@ TEMPLATE_TEST_CASE("dualquat: sclerp end points, shortest path, pure translation
     rng g(7009);
     for (int i = 0; i < 200; ++i) {
         const dualquat<T> a = random_motion<T>(g), b = random_motion<T>(g);
-        CHECK(sclerp(a, b, T(0)) == normalize(a));
+        CHECK_THAT(sclerp(a, b, T(0)), is_exactly(normalize(a)));  // exact in IEEE builds
         const dualquat<T> e = sclerp(a, b, T(1));
         const dualquat<T> bb = dot(e.real, b.real) < 0 ? -b : b;
         CHECK(error_ulps(e.real, ref(bb.real)) <= 8);

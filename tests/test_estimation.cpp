@@ -264,13 +264,13 @@ TEMPLATE_TEST_CASE("average_rotation: degenerate input has the stated results", 
     const quat<T> x_half{1, 0, 0, 0};
     const quat<T> two[2] = {quat<T>{}, x_half};
     const T zero[2] = {0, 0}, neg[2] = {1, -1}, nanw[2] = {1, nan_v<T>}, infw[2] = {1, inf_v<T>};
-    CHECK(average_rotation(two, static_cast<const T*>(nullptr), 0) == quat<T>{});
-    CHECK(average_rotation(two, zero, 2) == quat<T>{});
+    CHECK_THAT((average_rotation(two, static_cast<const T*>(nullptr), 0)), is_exactly(quat<T>{}));
+    CHECK_THAT((average_rotation(two, zero, 2)), is_exactly(quat<T>{}));
     CHECK(all_nan(average_rotation(two, neg, 2)));
     CHECK(all_nan(average_rotation(two, nanw, 2)));
     CHECK(all_nan(average_rotation(two, infw, 2)));
     // A tie (identity and a half turn, equal weight): the mean nearest the identity, the identity.
-    CHECK(average_rotation(two, static_cast<const T*>(nullptr), 2) == quat<T>{});
+    CHECK_THAT((average_rotation(two, static_cast<const T*>(nullptr), 2)), is_exactly(quat<T>{}));
     // A tie that does not contain the identity: two half turns about x and y; the tied space is
     // spanned by i and j, orthogonal to 1, so the first eigenvector is returned: some unit
     // combination of i and j (every one is a mean).
@@ -383,7 +383,7 @@ TEMPLATE_TEST_CASE("align_vectors: degenerate input has the stated results", "[e
     const V x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1};
     // n = 0: identity, rssd 0.
     const alignment<T> none = align_vectors(&x, &x, static_cast<const T*>(nullptr), 0);
-    CHECK(none.rotation == quat<T>{});
+    CHECK_THAT((none.rotation), is_exactly(quat<T>{}));
     CHECK(none.rssd == T(0));
     // One pair: the shortest arc from b to a (as scipy), rssd = | |a| - |b| |.
     const V a1 = V{1, 2, 2}, b1 = V{0, 0, 6};
@@ -402,12 +402,12 @@ TEMPLATE_TEST_CASE("align_vectors: degenerate input has the stated results", "[e
     // Zero vectors: no rotation information; identity, rssd = sqrt(Σ |a|² + |b|²).
     const V zero{};
     const alignment<T> zz = align_vectors(&zero, &x, static_cast<const T*>(nullptr), 1);
-    CHECK(zz.rotation == quat<T>{});
+    CHECK_THAT((zz.rotation), is_exactly(quat<T>{}));
     CHECK(zz.rssd == T(1));
     // Zero weights: as if the pair were absent; all zero: identity and rssd 0.
     const V a2[2] = {x, y}, b2[2] = {y, z};
     const T w_zero[2] = {0, 0}, w_half[2] = {1, 0};
-    CHECK(align_vectors(a2, b2, w_zero, 2).rotation == quat<T>{});
+    CHECK_THAT((align_vectors(a2, b2, w_zero, 2).rotation), is_exactly(quat<T>{}));
     CHECK(align_vectors(a2, b2, w_zero, 2).rssd == T(0));
     CHECK(rotation_distance(align_vectors(a2, b2, w_half, 2).rotation, from_to(y, x)) <= 8 * eps<T>);
     // Invalid weights and non-finite vectors: NaN.

@@ -81,11 +81,9 @@ std::string show(const std::optional<T>& o) {
 //    a result that IEEE gives exactly (a unit component, an identity) may be an ulp off.
 //  - daz: flush-to-zero and denormals-are-zero: a subnormal input reads as 0 (and a product whose
 //    exact value is subnormal is 0), so the row gets the documented answer for a zero input.
-//  - top: x / y may become x · (1/y), and 1/y of a y above 1/min is subnormal, so 0.
 constexpr bool fast_math = HAMILTON_TEST_FAST_MATH != 0;
 constexpr const char* recip = "recip: rsqrt + Newton / reciprocal";
 constexpr const char* daz = "daz: the subnormal input reads as 0";
-constexpr const char* top = "top: 1/y of a huge y flushes to 0";
 inline std::string fm(const char* why, const std::string& call) {
     return "fast math (" + std::string(why) + "): " + call;
 }

@@ -533,10 +533,11 @@ TEST_CASE("angle_between keeps a 1e-7 rad difference in float, where 2 acos(|a·
     const long double want = 4 * std::atan2(length(ref(a) - ref(b)), length(ref(a) + ref(b)));
     CHECK(std::fabs(want - 1e-7L) < 1e-8L);
     CHECK(error_ulps(angle_between(a, b), want) <= ulps::transcendental);
-    // GLM's formula: 0 in IEEE; under fast math (a normalized through rsqrt) dot(a, b) is not 1 and
-    // it gives some 1e-4 instead: wrong either way, by three orders of magnitude or more.
+    // GLM's formula: 0 in IEEE. Under fast math (a normalized through rsqrt, dot reassociated) it
+    // gives 0 or some 1e-4, depending on how dot(a, b) rounds: wrong either way, by more than the
+    // whole answer's half.
     const float naive = 2 * std::acos(std::min(1.0f, std::fabs(dot(a, b))));
-    if (HAMILTON_TEST_FAST_MATH) CHECK(std::fabs(naive - float(want)) > 1000 * float(want));
+    if (HAMILTON_TEST_FAST_MATH) CHECK(std::fabs(naive - float(want)) > 0.5f * float(want));
     else CHECK(naive == 0.0f);
 }
 

@@ -386,10 +386,37 @@ namespace hamilton::test {
 /// fast math (recip: g++ computes a float 1/sqrt(x) as rsqrt(x) and one Newton step, and x / y may
 /// become x · (1/y)) within `ulps` of want's magnitude.
 /// V is T, quat<T> or vec3<T>.
+template <class M>
+struct is_matrix : std::false_type {};
+template <class T>
+struct is_matrix<mat3<T>> : std::true_type {};
+template <class T>
+struct is_matrix<mat4<T>> : std::true_type {};
+template <class D>
+struct is_dualquat : std::false_type {};
+template <class T>
+struct is_dualquat<dualquat<T>> : std::true_type {};
+
+/// V is T, quat<T>, vec3<T>, mat3<T>, mat4<T> or dualquat<T>; a matrix's error is in ulps of its
+/// largest entry, a dual quaternion's in ulps of its larger part.
 template <class V>
 bool exact_or_recip(const V& got, const V& want, double ulps) {
     if (!HAMILTON_TEST_FAST_MATH) return got == want;
-    if constexpr (std::is_floating_point_v<V>) return error_ulps(got, static_cast<long double>(want)) <= ulps;
-    else return error_ulps(got, ref(want)) <= ulps;
+    if constexpr (std::is_floating_point_v<V>) {
+        return error_ulps(got, static_cast<long double>(want)) <= ulps;
+    } else if constexpr (is_matrix<V>::value) {
+        using T = typename V::value_type;
+        long double mag = 0, d = 0;
+        for (std::size_t i = 0; i < sizeof(want.data) / sizeof(want.data[0]); ++i) {
+            mag = std::max(mag, std::fabs((long double)want.data[i]));
+            d = std::max(d, component_error((long double)got.data[i], (long double)want.data[i]));
+        }
+        return d / (std::max(mag, (long double)std::numeric_limits<T>::min()) * (long double)eps<T>) <= ulps;
+    } else if constexpr (is_dualquat<V>::value) {
+        const long double scale = std::max(length(ref(want.real)), length(ref(want.dual)));
+        return error_ulps_of(got.real, ref(want.real), scale) <= ulps && error_ulps_of(got.dual, ref(want.dual), scale) <= ulps;
+    } else {
+        return error_ulps(got, ref(want)) <= ulps;
+    }
 }
 }  // namespace hamilton::test
