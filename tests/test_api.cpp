@@ -4,6 +4,8 @@
 // using-directives, rotate_about takes (q, center, point), and every alias family is complete.
 #include <hamilton/hamilton.hpp>
 
+#include "support/support.hpp"  // is_exactly
+
 #include <catch2/catch.hpp>
 
 #include <type_traits>

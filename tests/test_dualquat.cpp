@@ -512,17 +512,19 @@ TEMPLATE_TEST_CASE("dualquat: skin_points equals skin_point bit for bit, in plac
     }
     skin_points(palette.data(), palette.size(), inf.data(), in.data(), out.data(), n);
     bool same = true, matches_blend = true;
+    // Bit for bit, except where the compiler may contract a * b + c (FMA targets, fast math): it fuses
+    // the same formula differently in the batch loop and in the single call, so within 4 ulps there.
+    const bool contracts = HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH;
+    auto agree = [&](const vec3<T>& got, const vec3<T>& want, const vec3<T>& p) {
+        if (!contracts) return got == want;
+        return error_ulps_of(quat<T>(got, T(0)), quat<L>(ref(want), 0), length(ref(p)) + length(ref(want))) <= 4;
+    };
     for (std::size_t i = 0; i < n; ++i) {
-        same = same && out[i] == skin_point(palette.data(), palette.size(), inf[i], in[i]);
+        same = same && agree(out[i], skin_point(palette.data(), palette.size(), inf[i], in[i]), in[i]);
         const dualquat<T> four[4] = {palette[inf[i].bone[0]], palette[inf[i].bone[1]], palette[inf[i].bone[2]],
                                      palette[inf[i].bone[3]]};
         const vec3<T> via_blend = transform_point(blend(four, inf[i].weight, 4), in[i]);
-        // Fast math: the same formula inlined into two contexts and reassociated differently in
-        // each: within 4 ulps of the magnitudes involved, not bit for bit.
-        matches_blend = matches_blend && (HAMILTON_TEST_FAST_MATH
-                                              ? error_ulps_of(quat<T>(out[i], T(0)), quat<L>(ref(via_blend), 0),
-                                                              length(ref(in[i])) + length(ref(via_blend))) <= 4
-                                              : out[i] == via_blend);
+        matches_blend = matches_blend && agree(out[i], via_blend, in[i]);
     }
     CHECK(same);
     CHECK(matches_blend);

@@ -317,7 +317,8 @@ inline vec3<T> skin_point(const dualquat<T>* palette, std::size_t palette_size, 
     return transform_point(blend(dq, v.weight, 4), p);
 }
 
-/// Skins n points: out[i] = skin_point(palette, palette_size, influences[i], in[i]), bit for bit.
+/// Skins n points: out[i] = skin_point(palette, palette_size, influences[i], in[i]), bit for bit
+/// (to an ulp or so where the compiler contracts a · b + c differently in the loop).
 /// in == out is allowed; otherwise out overlaps none of in, influences and palette (asserted).
 template <class T>
 inline void skin_points(const dualquat<T>* palette, std::size_t palette_size, const bone_influence<T>* influences,
