@@ -83,7 +83,9 @@ add_subdirectory(accuracy)
 add_subdirectory(fuzz)
 add_subdirectory(gdb)
 
-# pkg-config and the .deb, when the tools exist (Debian: pkg-config, dpkg).
+# pkg-config and the .deb, when the tools exist (Debian: pkg-config, dpkg). These, the single header
+# and the docs and gdb checks drive the host's own tools and run what they build directly, so a cross
+# build (test-mingw, where only the emulator can run a program) leaves them to the native presets.
 find_program(HAMILTON_PKG_CONFIG NAMES pkg-config pkgconf)
 find_program(HAMILTON_DPKG_DEB dpkg-deb)
 set(_package_env -DCXX=${CMAKE_CXX_COMPILER} -DCXXFLAGS=${CMAKE_CXX_FLAGS} -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
@@ -93,14 +95,14 @@ if(CMAKE_CXX_STANDARD)
 else()
   set(_hamilton_script_std 17)
 endif()
-if(HAMILTON_PKG_CONFIG)
+if(HAMILTON_PKG_CONFIG AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME package_pkg_config
            COMMAND ${CMAKE_COMMAND} -DPKG_CONFIG=${HAMILTON_PKG_CONFIG} -DPREFIX=${_prefix} ${_package_env}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-pkg-config
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/pkg_config.cmake)
   set_tests_properties(package_pkg_config PROPERTIES FIXTURES_REQUIRED hamilton_installed LABELS package)
 endif()
-if(HAMILTON_PKG_CONFIG AND HAMILTON_DPKG_DEB)
+if(HAMILTON_PKG_CONFIG AND HAMILTON_DPKG_DEB AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME package_deb
            COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DDPKG_DEB=${HAMILTON_DPKG_DEB}
                    -DPKG_CONFIG=${HAMILTON_PKG_CONFIG} -DBUILD_DIR=${PROJECT_BINARY_DIR} ${_package_env}
@@ -110,7 +112,7 @@ if(HAMILTON_PKG_CONFIG AND HAMILTON_DPKG_DEB)
 endif()
 
 # The single-header amalgamation (tools/amalgamate.cmake): every example builds and runs against it.
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME single_header_examples
            COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_hamilton_script_std}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/single-header -P ${CMAKE_CURRENT_SOURCE_DIR}/package/single_header.cmake)

@@ -4,7 +4,9 @@
 # The pasted outputs are those of the reference toolchain, g++ (docs/examples.md says so): another
 # compiler may round a printed residue differently (clang++-19 prints euler_orders' "0 degrees
 # apart" as 3.2e-15), so the comparison runs in the g++ builds only.
-if(HAMILTON_BUILD_EXAMPLES AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "hamilton: cross build; the docs checks run in the native presets")
+elseif(HAMILTON_BUILD_EXAMPLES AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   message(STATUS "hamilton: docs_example_outputs runs with g++ only (the outputs in docs/ are g++'s)")
 elseif(HAMILTON_BUILD_EXAMPLES)
   file(GLOB _doc_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cpp)
@@ -22,7 +24,7 @@ elseif(HAMILTON_BUILD_EXAMPLES)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example-outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/example_outputs.cmake)
   set_tests_properties(docs_example_outputs PROPERTIES LABELS docs TIMEOUT 300)
 endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME docs_compile_snippets
            COMMAND ${CMAKE_COMMAND} ${_package_env} -DSTANDARD=${_hamilton_script_std}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/snippets -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_snippets.cmake)

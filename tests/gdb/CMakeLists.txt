@@ -16,7 +16,9 @@ target_link_libraries(gdb_program PRIVATE hamilton::hamilton hamilton_project_op
 # Locals must exist in the debugger: no optimization, full debug information.
 target_compile_options(gdb_program PRIVATE -O0 -g)
 
-if(HAMILTON_GDB)
+if(CMAKE_CROSSCOMPILING)
+  message(STATUS "hamilton: cross build; the gdb pretty-printer test runs in the native presets")
+elseif(HAMILTON_GDB)
   add_test(NAME gdb_printers
            COMMAND ${CMAKE_COMMAND} -DGDB=${HAMILTON_GDB} -DPROGRAM=$<TARGET_FILE:gdb_program>
                    -DPRINTERS=${PROJECT_SOURCE_DIR}/tools/gdb/hamilton_printers.py
