@@ -348,7 +348,14 @@ TEMPLATE_TEST_CASE("compound assignment agrees with the binary operators", "[qua
         CHECK(a == p - q);
         a = p;
         a *= q;
-        CHECK(a == p * q);
+        if (HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH) {
+            // FMA and fast-math builds: the four-term sums of a *= q and p * q are contracted into
+            // different fused operations in each context (clang -ffp-contract=fast): a product's
+            // rounding, not bit for bit.
+            CHECK(error_ulps_of(a, ref(p * q), length(ref(p)) * length(ref(q))) <= ulps::arithmetic);
+        } else {
+            CHECK(a == p * q);
+        }
         a = p;
         a /= q;
         if (HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH) {
