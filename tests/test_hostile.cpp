@@ -27,16 +27,23 @@ using namespace hamilton;
 
 namespace {
 
-/// The hostile values of one type.
+/// The hostile values of one type. In fast-math builds they are read at run time (test::opaque), as
+/// a program reads its data: clang folds arithmetic on a NaN or infinity it can see to anything.
+#if HAMILTON_TEST_FAST_MATH
+#define HAMILTON_TEST_HOSTILE(v) static inline const T v = hamilton::test::opaque
+#else
+#define HAMILTON_TEST_HOSTILE(v) static constexpr T v =
+#endif
 template <class T>
 struct h {
-    static constexpr T inf = std::numeric_limits<T>::infinity();
-    static constexpr T nan = std::numeric_limits<T>::quiet_NaN();
-    static constexpr T max = std::numeric_limits<T>::max();
-    static constexpr T min = std::numeric_limits<T>::min();          // smallest normal
-    static constexpr T den = std::numeric_limits<T>::denorm_min();   // smallest subnormal
-    static constexpr T nz = -T(0);
+    HAMILTON_TEST_HOSTILE(inf)(std::numeric_limits<T>::infinity());
+    HAMILTON_TEST_HOSTILE(nan)(std::numeric_limits<T>::quiet_NaN());
+    HAMILTON_TEST_HOSTILE(max)(std::numeric_limits<T>::max());
+    HAMILTON_TEST_HOSTILE(min)(std::numeric_limits<T>::min());          // smallest normal
+    HAMILTON_TEST_HOSTILE(den)(std::numeric_limits<T>::denorm_min());   // smallest subnormal
+    HAMILTON_TEST_HOSTILE(nz)(-T(0));
 };
+#undef HAMILTON_TEST_HOSTILE
 
 /// Same value, bit for bit up to NaN payloads: signed zeros differ, NaN equals NaN.
 template <class T>
@@ -1078,8 +1085,12 @@ table<T> motion_estimation_table() {
                        try_decompose_trs(m)->rotation == one);
         m = mat4<T>{};
         m(0, 0) = m(1, 1) = m(2, 2) = H::max;
-        t.that("try_decompose_trs(scale max) = scale max", m(0, 0), "scale (max, max, max)",
-               try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::max, H::max, H::max});
+        if (fast_math && try_decompose_trs(m))  // |column| = sqrt(max²·s²)/s: rsqrt + Newton under clang
+            t.near(fm(recip, "try_decompose_trs(scale max) = scale max"), try_decompose_trs(m)->scale,
+                   vec3<L>{(L)H::max, (L)H::max, (L)H::max}, 1);
+        else
+            t.that("try_decompose_trs(scale max) = scale max", m(0, 0), "scale (max, max, max)",
+                   try_decompose_trs(m) && try_decompose_trs(m)->scale == V{H::max, H::max, H::max});
         m = mat4<T>{};
         m(0, 0) = T(0);
         t.that("try_decompose_trs(zero column) = nullopt", m(0, 0), "nullopt", !try_decompose_trs(m));

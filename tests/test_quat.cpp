@@ -435,9 +435,10 @@ TEMPLATE_TEST_CASE("length, normalize, inverse at the extremes: max finite and d
     const T max = std::numeric_limits<T>::max(), dmin = std::numeric_limits<T>::denorm_min();
     const T nmin = std::numeric_limits<T>::min();
     // Max finite.
-    CHECK(length(Q{max, 0, 0, 0}) == max);
-    CHECK(length(Q{max / 2, max / 2, max / 2, max / 2}) == max);
-    CHECK(length(Q{max, max, 0, 0}) == inf_v<T>);  // √2 max is not finite: overflow is the right answer
+    CHECK_THAT(length(Q{max, 0, 0, 0}), is_exactly(max));
+    CHECK_THAT(length(Q{max / 2, max / 2, max / 2, max / 2}), is_exactly(max));
+    // √2 max is not finite: overflow is the right answer (+inf read from the bits: fast math folds == inf).
+    CHECK(hamilton::test::is_inf(length(Q{max, max, 0, 0})));
     CHECK_THAT((normalize(Q{max, max, max, max})), is_exactly(Q{T(0.5), T(0.5), T(0.5), T(0.5)}));
     CHECK_THAT((normalize(Q{0, 0, -max, 0})), is_exactly(Q{0, 0, -1, 0}));
     // 1/max is below the smallest normal: one rounding into the denormals.
@@ -462,7 +463,13 @@ TEMPLATE_TEST_CASE("length, normalize, inverse at the extremes: max finite and d
         CHECK(try_normalize(Q{0, dmin, 0, 0}).has_value());
     }
     // 1/denormal overflows (the true value exceeds max); 1/(smallest normal) does not.
-    CHECK(inverse(Q{0, 0, 0, dmin}).w == inf_v<T>);
+    const Q inv_dmin = inverse(Q{0, 0, 0, dmin});
+    if (daz_v<T> && hamilton::test::is_nan(inv_dmin.w)) {  // DAZ read dmin as 0: the zero input's NaN
+        CHECK(hamilton::test::is_nan(inv_dmin.x));
+    } else {
+        CHECK(hamilton::test::is_inf(inv_dmin.w));
+        CHECK(inv_dmin.w > 0);
+    }
     CHECK_THAT((inverse(Q{0, 0, 0, nmin})), is_exactly(Q{0, 0, 0, T(1) / nmin}));
     CHECK_THAT((inverse(Q{0, 4 * nmin, 0, 0})), is_exactly(Q{0, T(-0.25) / nmin, 0, 0}));
 }
@@ -537,8 +544,8 @@ TEMPLATE_TEST_CASE("infinite components: length +inf, normalize to their directi
     using T = TestType;
     using Q = quat<T>;
     const T inf = inf_v<T>;
-    CHECK(length(Q{inf, 1, 0, 0}) == inf);
-    CHECK(length(Q{0, 0, 0, -inf}) == inf);
+    CHECK(hamilton::test::is_inf(length(Q{inf, 1, 0, 0})));  // length >= 0: +inf
+    CHECK(hamilton::test::is_inf(length(Q{0, 0, 0, -inf})));
     CHECK_THAT((normalize(Q{inf, 1, 0, 0})), is_exactly(Q{1, 0, 0, 0}));
     CHECK_THAT((normalize(Q{0, 0, -inf, 5})), is_exactly(Q{0, 0, -1, 0}));
     const Q two_inf = normalize(Q{inf, -inf, 0, 1});
@@ -551,7 +558,7 @@ TEMPLATE_TEST_CASE("infinite components: length +inf, normalize to their directi
 TEST_CASE("vec3: length and normalize are range-safe too", "[vec3][range]") {
     CHECK(error_ulps(length(vec3f{1e30f, 1e30f, 0}), std::sqrt(2.0L) * 1e30L) <= ulps::arithmetic);
     CHECK(length(vec3f{0, 3e-30f, 4e-30f}) == 5e-30f);
-    CHECK(normalize(vec3f{0, 0, 1e-30f}) == vec3f{0, 0, 1});
+    CHECK_THAT(normalize(vec3f{0, 0, 1e-30f}), is_exactly(vec3f{0, 0, 1}));
     CHECK(normalize(vec3d{0, 0, 0}) == vec3d{0, 0, 0});
     CHECK(normalize(vec3d{std::numeric_limits<double>::infinity(), 0, 0}) == vec3d{1, 0, 0});
     CHECK(hamilton::test::is_nan(length(vec3d{std::nan(""), 1, 0})));

@@ -131,8 +131,9 @@ inline bool is_unit(const dualquat<T>& dq,
                     S tolerance_any = static_cast<S>(T(16) * std::numeric_limits<T>::epsilon())) noexcept {
     const T tolerance = static_cast<T>(tolerance_any);
     const T dual_len = length(dq.dual);
-    return detail::abs(length_squared(dq.real) - T(1)) <= tolerance &&
-           detail::abs(dot(dq.real, dq.dual)) <= tolerance * (dual_len > T(1) ? dual_len : T(1));
+    // less_equal: false for a NaN also under fast math, where `<=` may be compiled as !(>).
+    return detail::less_equal(detail::abs(length_squared(dq.real) - T(1)), tolerance) &&
+           detail::less_equal(detail::abs(dot(dq.real, dq.dual)), tolerance * (dual_len > T(1) ? dual_len : T(1)));
 }
 
 /// The inverse (real⁻¹, -real⁻¹ dual real⁻¹), for any dq with a non-zero real part (for a unit dq,

@@ -70,9 +70,15 @@ constexpr bool is_proper_euler(euler_order order) noexcept {
 
 /// The rotation of angles (radians, sequence order) for the order and frame: intrinsic abc is
 /// q_a(a0) q_b(a1) q_c(a2), extrinsic abc is q_c(a2) q_b(a1) q_a(a0). Any angles, not only the
-/// to_euler ranges. Unit result (to rounding).
+/// to_euler ranges. Unit result (to rounding). A NaN or infinite angle gives an all-NaN quaternion.
 template <class T>
 quat<T> from_euler(const euler_angles<T>& angles, euler_order order, euler_frame frame) noexcept {
+#if HAMILTON_DETAIL_FAST_MATH
+    // IEEE arithmetic carries the NaN of sin(angle) into every component; under fast math clang may
+    // fold NaN · sin(0) to 0 for a zero angle it can see, so the NaN is tested for here.
+    if (!detail::is_finite(angles.a0) || !detail::is_finite(angles.a1) || !detail::is_finite(angles.a2))
+        return detail::nan_quat<T>();
+#endif
     const detail::euler_axes ax = detail::axes_of(order);
     const quat<T> q0 = detail::axis_rotation(ax.first, angles.a0);
     const quat<T> q1 = detail::axis_rotation(ax.second, angles.a1);

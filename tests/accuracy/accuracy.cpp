@@ -198,6 +198,11 @@ constexpr bool build_fast_math = true;  // reciprocals, rsqrt + Newton, reassoci
 #else
 constexpr bool build_fast_math = false;
 #endif
+#if (defined(__FAST_MATH__) || (defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__)) && defined(__clang__)
+constexpr bool build_clang_fast_math = true;  // also float sqrt as rsqrt and a Newton step
+#else
+constexpr bool build_clang_fast_math = false;
+#endif
 constexpr build_bound_row build_bounds[] = {
     // FMA contraction changes the rounding of every product q * step, and so the random walk of
     // |q|: 4.0e4 ulps in float at -O3 -march=native (README "FMA"), against 2.64e4 without.
@@ -221,6 +226,15 @@ constexpr build_bound_row build_bounds[] = {
     {build_fast_math, "fast math", {"angle_between", "tiny angle", 1, 1, 1}, "reassociated sums"},
     {build_fast_math, "fast math", {"angle_between", "near -q", 1, 1, 1}, "reassociated sums"},
     {build_fast_math, "fast math", {"rotation_spline", "uneven keys", 40, 40, 40}, "reciprocals of the key spacing"},
+    // clang -ffast-math also computes a float sqrt as rsqrt and a Newton step (about an ulp where
+    // sqrtss gives half of one). Measured in quick mode with clang 14 -O2 -ffast-math: exp near pi
+    // (float) 4.12, log near pi (double) 1.56, pow tiny angle (float) 2.64, from_rotation_vector
+    // near pi (float) 2.02, try_decompose_trs scale (float) 1.66; each bound about 1.5 times that.
+    {build_clang_fast_math, "clang fast math", {"exp", "near pi", 6, 4, 4}, "float sqrt as rsqrt + Newton"},
+    {build_clang_fast_math, "clang fast math", {"log", "near pi", 1.5, 2.5, 1.5}, "reassociated sums, reciprocals"},
+    {build_clang_fast_math, "clang fast math", {"pow", "tiny angle", 4, 2, 2}, "float sqrt as rsqrt + Newton"},
+    {build_clang_fast_math, "clang fast math", {"from_rotation_vector", "near pi", 3, 2, 2}, "float sqrt as rsqrt + Newton"},
+    {build_clang_fast_math, "clang fast math", {"try_decompose_trs: scale", "TRS", 2.5, 1.5, 1.5}, "float sqrt as rsqrt + Newton"},
 };
 
 // Domain descriptions, printed under the table.
@@ -988,8 +1002,15 @@ struct runner {
                 // The shortest path negates b when a.real · b.real < 0. Within rounding of a half
                 // turn the two paths are equally short and that sign is decided by rounding; the
                 // reference takes the path the function took (the decision as computed in T).
-                const bool negate_b = dot(normalize(a).real, normalize(b).real) < T(0);
-                return err_dq(sclerp(a, b, t), sclerp(widen<R>(a), widen<R>(b), R(t), negate_b));
+                const T d = dot(normalize(a).real, normalize(b).real);
+                const bool negate_b = d < T(0);
+                const dualquat<T> got = sclerp(a, b, t);
+                const auto e = err_dq(got, sclerp(widen<R>(a), widen<R>(b), R(t), negate_b));
+                // Fast math reassociates that dot product differently in sclerp and here, so within a
+                // few roundings of zero the function may have taken the other path: either one counts.
+                if (build_fast_math && std::fabs(d) <= T(64) * std::numeric_limits<T>::epsilon())
+                    return std::min(e, err_dq(got, sclerp(widen<R>(a), widen<R>(b), R(t), !negate_b)));
+                return e;
             };
         };
         auto screw_by = [](rng& g, long double angle) {

@@ -97,6 +97,15 @@ bool is_finite(T v) {
     return classify_bits(v) == fp_kind::finite;
 }
 
+/// v through a volatile, so the optimizer cannot see the value. Under -ffinite-math-only a NaN or an
+/// infinity the compiler can see is poison (clang folds arithmetic on it to anything, even 0); a
+/// program's NaN comes from its data at run time, so the fast-math builds give hostile inputs this way.
+template <class T>
+T opaque(T v) {
+    volatile T x = v;
+    return x;
+}
+
 /// The test types, for TEMPLATE_TEST_CASE.
 #define HAMILTON_REAL_TYPES float, double
 #define HAMILTON_ALL_REAL_TYPES float, double, long double

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "fp.hpp"
@@ -93,7 +94,19 @@ template <class T>
 T length_pow(const quat<T>& q, T t) noexcept {
     if (length_in_range(q)) return std::pow(length(q), t);
     const split_length<T> s = split(q);
-    const T e = static_cast<T>(s.e), et = e * t, err = std::fma(e, t, -et);
+    const T e = static_cast<T>(s.e);
+#if HAMILTON_DETAIL_FAST_MATH
+    // Fast math may split fma(e, t, -e t) into a rounded product and a sum (clang does), which makes
+    // the residual 0 and costs |e t| ulps in exp2. Veltkamp's split t = th + tl, behind barriers, has
+    // half of t's digits in th, so e th is exact (|e| < 2^15) and 2^(e t) = 2^(e th) 2^(e tl). A |t|
+    // above 2^16 over- or underflows whatever the rounding (|e| is large on this path).
+    if (abs(t) <= T(65536)) {
+        constexpr T c = T(std::uint64_t{1} << ((std::numeric_limits<T>::digits + 1) / 2)) + T(1);
+        const T p = barrier(t * c), th = barrier(p - barrier(p - t)), tl = t - th;
+        return std::pow(s.u, t) * std::exp2(e * th) * std::exp2(e * tl);
+    }
+#endif
+    const T et = e * t, err = std::fma(e, t, -et);
     return std::pow(s.u, t) * std::exp2(et) * (T(1) + err * ln2<T>);
 }
 
