@@ -60,6 +60,13 @@ foreach(_b IN LISTS _bench_builds)
                                              HAMILTON_BENCH_NATIVE=${_native})
   add_test(NAME bench_${_id}_quick COMMAND ${_exe} --quick)
   set_tests_properties(bench_${_id}_quick PROPERTIES LABELS bench)
+  if(_b STREQUAL "O2" AND NOT CMAKE_CROSSCOMPILING)
+    # report.sh on a quick run's files: a table with every operation row and the goal count.
+    set(_qdir ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
+    add_test(NAME bench_report
+             COMMAND bash -c "mkdir -p '${_qdir}' && '$<TARGET_FILE:${_exe}>' --quick --csv '${_qdir}/bench-${_cc}-O2.csv' --summary '${_qdir}/summary-${_cc}-O2.txt' > /dev/null && bash '${CMAKE_CURRENT_SOURCE_DIR}/report.sh' '${_qdir}' > '${_qdir}/report.md' && grep -q '^| from_mat3 | [0-9*]' '${_qdir}/report.md' && grep -q '^| palette 3x4 xyz scale | [0-9*]' '${_qdir}/report.md' && grep -q '^Goals met: [0-9]*, missed: [0-9]*[.]$' '${_qdir}/report.md'")
+    set_tests_properties(bench_report PROPERTIES LABELS bench)
+  endif()
   set(_csv ${CMAKE_CURRENT_BINARY_DIR}/bench-${_cc}-${_b}.csv)
   list(APPEND _csvs ${_csv})
   add_custom_target(run_bench_${_id}
@@ -121,6 +128,14 @@ endforeach()
 if(HAMILTON_BENCH_CLANG)
   add_dependencies(${_first_run} hamilton_bench_clang)
 endif()
+
+# The operations table of the whole run as Markdown, every build side by side (report.md).
+add_custom_target(run_bench_report
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${CMAKE_CURRENT_BINARY_DIR} > ${CMAKE_CURRENT_BINARY_DIR}/report.md
+  COMMAND ${CMAKE_COMMAND} -E echo "the run's table, every build side by side: ${CMAKE_CURRENT_BINARY_DIR}/report.md"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} USES_TERMINAL)
+add_dependencies(run_bench_report ${_runs})
+add_dependencies(run run_bench_report)
 
 find_program(HAMILTON_GNUPLOT gnuplot)
 if(HAMILTON_GNUPLOT)

@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The operations table of one benchmark run as Markdown, every build side by side, each ratio against
+# its goal: what the README's and docs/performance.md's tables are pasted from.
+# Usage: report.sh DIR   (DIR holds the run's bench-BUILD.csv and summary-BUILD.txt files)
+set -euo pipefail
+dir=${1:?usage: $0 DIR}
+builds="g++-O2 g++-O3-native clang-O2 clang-O3-native"
+csvs=()
+present=()
+for b in $builds; do
+  if [ -f "$dir/bench-$b.csv" ]; then csvs+=("$dir/bench-$b.csv"); present+=("$b"); fi
+done
+[ ${#csvs[@]} -ge 1 ] || { echo "no bench-*.csv in $dir" >&2; exit 2; }
+
+echo "Machine and builds of this run (from each build's summary):"
+echo
+for b in "${present[@]}"; do
+  s="$dir/summary-$b.txt"
+  [ -f "$s" ] || continue
+  cpu=$(sed -n 's/^CPU: *//p' "$s"); cc=$(sed -n 's/^compiler: *//p' "$s")
+  fl=$(sed -n 's/^flags: *//p' "$s"); dt=$(sed -n 's/^date: *//p' "$s")
+  echo "- \`$b\`: $cc, \`$fl\`, $cpu, $dt"
+done
+echo
+echo "Each cell: GLM time / hamilton time (above 1 = hamilton faster) at N = 1 Ki and 64 Ki, and for a"
+echo "batch kernel at 4 Mi its time against a memcpy of the same bytes (\"cp\", goal <= 1.2). A ratio in"
+echo "**bold** misses its goal (scalar operations: >= 1 at 1 Ki and 64 Ki; batch kernels at 1 Ki float:"
+echo ">= 3 at -O2 and >= 2 at -O3 -march=native; pairs SoA: >= 3 and >= 1.8)."
+
+cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
+  $7 == "ops" {
+    key = $2 SUBSEP $3 SUBSEP $1
+    if ($4 < 65536) { r1[key] = $6 + 0; g1[key] = $9 }
+    else if ($4 == 65536) { r64[key] = $6 + 0; g64[key] = $9 }
+    else if ($4 > 65536) { cp[key] = $10 + 0; gcp[key] = $9 }
+    if (!(($2 SUBSEP $3) in seen)) { seen[$2 SUBSEP $3] = 1; ops[$2, ++nops[$2]] = $3 }
+  }
+  function cell(v, goal, suffix) {
+    s = sprintf("%.2f%s", v, suffix)
+    if (goal == "missed") { s = "**" s "**"; missed++ } else if (goal == "met") met++
+    return s
+  }
+  END {
+    nb = split(order, b, " ")
+    for (t = 1; t <= 2; t++) {
+      type = t == 1 ? "float" : "double"
+      if (!nops[type]) continue
+      printf "\n| %s |", type
+      for (i = 1; i <= nb; i++) printf " %s |", b[i]
+      printf "\n|---|"
+      for (i = 1; i <= nb; i++) printf "---|"
+      printf "\n"
+      for (o = 1; o <= nops[type]; o++) {
+        op = ops[type, o]
+        printf "| %s |", op
+        for (i = 1; i <= nb; i++) {
+          k = type SUBSEP op SUBSEP b[i]
+          c = ""
+          if (k in r1) c = cell(r1[k], g1[k], "")
+          if (k in r64) c = c " · " cell(r64[k], g64[k], "")
+          if (k in cp && cp[k] > 0) c = c " · " cell(cp[k], gcp[k], " cp")
+          printf " %s |", c
+        }
+        printf "\n"
+      }
+    }
+    printf "\nGoals met: %d, missed: %d.\n", met, missed
+  }'
