@@ -96,7 +96,13 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
         // mᵀm = I and det m = 1, evaluated exactly enough in long double, in ulps of T.
         ortho.add(static_cast<double>(max_abs_diff(mat3l(transpose(m)) * mat3l(m), mat3l{}) / eps<T>), q);
         det.add(static_cast<double>(std::fabs(determinant(mat3l(m)) - 1) / eps<T>), q);
-        CHECK(to_mat3(-q) == m);
+        if (HAMILTON_TEST_FMA) {
+            // FMA: the two inlined copies may fuse a different product of each sum (a b + c d as
+            // fma(a, b, c d) or fma(c, d, a b)), so q and -q agree to a few roundings, not bitwise.
+            CHECK(error_ulps(to_mat3(-q), mat3l(m)) <= ulps::arithmetic);
+        } else {
+            CHECK(to_mat3(-q) == m);
+        }
     }
     HAMILTON_CHECK_WORSTS(ulps::division, vs_ref, vs_glm, ortho, det);
     CHECK(hamilton::test::is_nan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));

@@ -599,7 +599,10 @@ TEMPLATE_TEST_CASE("swing_twist: hand-built factors come back; degenerate cases 
     }
     // Pure twist: swing is the identity.
     const swing_twist_parts<T> pure = swing_twist(twist, vz<T>());
-    CHECK_THAT(pure.twist, is_exactly(twist));
+    if (HAMILTON_TEST_FMA)  // FMA: the projection's sums are contracted, so an ulp, not bitwise
+        CHECK(error_ulps(pure.twist, ref(twist)) <= 1);
+    else
+        CHECK_THAT(pure.twist, is_exactly(twist));
     CHECK(error_ulps(pure.swing, quat<long double>{}) <= ulps::arithmetic);
     CHECK(all_nan(swing_twist(quat<T>{T(NAN), 0, 0, 1}, vz<T>()).swing));
 }
