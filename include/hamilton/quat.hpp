@@ -178,8 +178,7 @@ template <class T>
 inline std::optional<quat<T>> try_normalize(const quat<T>& q) noexcept {
     const T n = length_squared(q);
     if (detail::squares_in_range(n)) {  // the common case, the same as the rescaled path
-        const T len = std::sqrt(n);
-        return quat<T>{q.x / len, q.y / len, q.z / len, q.w / len};
+        return detail::divided(q, std::sqrt(n));
     }
     return detail::try_normalize_guarded(q);
 }
@@ -189,8 +188,7 @@ template <class T>
 inline quat<T> normalize(const quat<T>& q) noexcept {
     const T n = length_squared(q);
     if (detail::squares_in_range(n)) {  // the common case, as in try_normalize
-        const T len = std::sqrt(n);
-        return {q.x / len, q.y / len, q.z / len, q.w / len};
+        return detail::divided(q, std::sqrt(n));
     }
     return detail::normalize_guarded(q);
 }

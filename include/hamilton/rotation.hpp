@@ -124,25 +124,18 @@ axis_angle<T> to_axis_angle(const quat<T>& q) noexcept {
 /// at every angle, half turns included.
 template <class T>
 HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) noexcept {
-    // The common case, a rotation matrix to rounding: every |column|² = 1 + d with |d| <= near_unit
-    // (so every entry is finite). Shepperd's final normalization removes any common scale, and the
-    // rest of d moves the result by O(d): a few ε for a rotation rounded to T (within the accuracy
-    // bounds), O(drift) for drift, as documented. The reflection and singularity check stays.
-    const T n0 = length_squared(m.column(0)), n1 = length_squared(m.column(1)), n2 = length_squared(m.column(2));
-    if (static_cast<unsigned>(detail::is_near_unit(n0)) & static_cast<unsigned>(detail::is_near_unit(n1)) &
-        static_cast<unsigned>(detail::is_near_unit(n2))) {
-        if (!detail::greater(determinant(m), T(0))) return std::nullopt;
-        return detail::shepperd(m);
-    }
-    return detail::try_from_mat3_scaled(m);
+    // The common case, a rotation matrix to rounding with det(m) > 0, is one test; everything else
+    // (a reflection, drift or scale, a zero or non-finite column) is decided out of line.
+    if (detail::rotation_to_rounding(m)) return detail::shepperd(m);
+    return detail::try_from_mat3_cold(m);
 }
 
 /// try_from_mat3(m), or a NaN quaternion where that gives nothing (a reflection, a singular or a
 /// non-finite m): a reflection is reported, never silently turned into a rotation.
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> from_mat3(const mat3<T>& m) noexcept {
-    const std::optional<quat<T>> q = try_from_mat3(m);
-    return q ? *q : detail::nan_quat<T>();
+    if (detail::rotation_to_rounding(m)) return detail::shepperd(m);
+    return detail::from_mat3_cold(m);
 }
 
 /// The shortest-arc rotation taking the direction of u to the direction of v: angle

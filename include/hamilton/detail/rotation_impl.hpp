@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 #include <limits>
 #include <optional>
 
@@ -97,8 +99,77 @@ namespace detail {
 // No branch at all: which candidate wins, and whether the result is negated, vary from matrix to
 // matrix, and a mispredicted branch costs more than the arithmetic below (GLM's quat_cast, a
 // four-way branch, goes from 3-4 ns to 12-17 ns a matrix once its inputs no longer repeat).
+#if defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__)) && HAMILTON_DETAIL_HAS_BIT_CAST
+#if __has_builtin(__builtin_shufflevector)  // clang, g++ 12
+#define HAMILTON_DETAIL_SHEPPERD_LANES 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_SHEPPERD_LANES
+#define HAMILTON_DETAIL_SHEPPERD_LANES 0
+#endif
+
+#if HAMILTON_DETAIL_SHEPPERD_LANES
+// shepperd() for float and double in GNU vectors of four lanes (x, y, z, w): the same operations on
+// the same values, so the same bits, in a third of the instructions of the scalar code (whose
+// candidates the compilers assemble lane by lane). t = (tx, ty, tz, tw) is 1 + m00 ± m11 ± m22 with
+// the signs as sign-bit flips (a - b is a + (-b) exactly); the candidates are rows of the symmetric
+// matrix of t, the sums and the differences; the selects are bit masks.
+template <class T>
+HAMILTON_DETAIL_INLINE quat<T> shepperd_lanes(const mat3<T>& m) noexcept {
+    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
+    typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
+    // Macros, not lambdas: a function taking a 32-byte vector changes the ABI without AVX (-Wpsabi).
+#define HAMILTON_DETAIL_BITS(v) __builtin_bit_cast(u4, v)
+#define HAMILTON_DETAIL_BLEND(mask, a, b) \
+    __builtin_bit_cast(v4, (HAMILTON_DETAIL_BITS(a) & (mask)) | (HAMILTON_DETAIL_BITS(b) & ~(mask)))
+    const T* e = m.data;  // column-major: e[3 c + r] = m(r, c)
+    const v4 lo = {e[0], e[1], e[2], e[3]}, hi = {e[4], e[5], e[6], e[7]};
+    const v4 p = __builtin_shufflevector(lo, hi, 1, 2, 5, 5);  // m10, m20, m21
+    const v4 q = __builtin_shufflevector(lo, hi, 3, 6, 7, 7);  // m01, m02, m12
+    const v4 sums = p + q;                                     // s01, s02, s12
+    const U sign = static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1));
+    const u4 flip_y = {0, sign, 0, 0}, flip_yz = {0, sign, sign, 0}, flip_xz = {sign, 0, sign, 0},
+             flip_xy = {sign, sign, 0, 0};
+    const v4 pq = p - q, one = {T(1), T(1), T(1), T(1)};
+    const v4 diffs = __builtin_bit_cast(v4, HAMILTON_DETAIL_BITS(pq) ^ flip_y);  // d10, d02, d21
+    const v4 b0 = {e[0], e[0], e[0], e[0]}, b1 = {e[4], e[4], e[4], e[4]}, b2 = {e[8], e[8], e[8], e[8]};
+    const v4 t = ((one + __builtin_bit_cast(v4, HAMILTON_DETAIL_BITS(b0) ^ flip_yz)) +
+                  __builtin_bit_cast(v4, HAMILTON_DETAIL_BITS(b1) ^ flip_xz)) +
+                 __builtin_bit_cast(v4, HAMILTON_DETAIL_BITS(b2) ^ flip_xy);  // tx, ty, tz, tw
+    const v4 cx = __builtin_shufflevector(__builtin_shufflevector(sums, diffs, 0, 0, 1, 6), t, 4, 1, 2, 3);
+    const v4 cy = __builtin_shufflevector(__builtin_shufflevector(sums, diffs, 0, 0, 2, 5), t, 0, 5, 2, 3);
+    const v4 cz = __builtin_shufflevector(__builtin_shufflevector(sums, diffs, 1, 2, 2, 4), t, 0, 1, 6, 3);
+    const v4 cw = __builtin_shufflevector(diffs, t, 2, 1, 0, 7);
+    // The tournament of shepperd(): (tw >= tx, ty >= tz) in lanes 0 and 1, then the winners compared.
+    const v4 first = __builtin_shufflevector(t, t, 3, 1, 3, 1), second = __builtin_shufflevector(t, t, 0, 2, 0, 2);
+    const u4 ge = __builtin_bit_cast(u4, first >= second);
+    const v4 winners = HAMILTON_DETAIL_BLEND(ge, first, second);
+    const v4 runner_up = __builtin_shufflevector(winners, winners, 1, 0, 1, 0);
+    const u4 ge2 = __builtin_bit_cast(u4, winners >= runner_up);
+    const u4 pick_w = __builtin_shufflevector(ge, ge, 0, 0, 0, 0), pick_y = __builtin_shufflevector(ge, ge, 1, 1, 1, 1);
+    const u4 pick_wx = __builtin_shufflevector(ge2, ge2, 0, 0, 0, 0);
+    const v4 c_wx = HAMILTON_DETAIL_BLEND(pick_w, cw, cx), c_yz = HAMILTON_DETAIL_BLEND(pick_y, cy, cz);
+    const v4 c = HAMILTON_DETAIL_BLEND(pick_wx, c_wx, c_yz);
+#undef HAMILTON_DETAIL_BLEND
+#undef HAMILTON_DETAIL_BITS
+    const v4 sq = c * c;
+    const T len = std::copysign(std::sqrt(((sq[0] + sq[1]) + sq[2]) + sq[3]), c[3]);
+    const v4 r = c / v4{len, len, len, len};
+    return {r[0], r[1], r[2], r[3]};
+}
+#endif
+
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
+#if HAMILTON_DETAIL_SHEPPERD_LANES
+    // Doubles only with AVX: in two SSE registers the shuffles cost more than the scalar code.
+#if defined(__AVX__)
+    if constexpr (fp_format<T> == 1 || fp_format<T> == 2) return shepperd_lanes(m);
+#else
+    if constexpr (fp_format<T> == 1) return shepperd_lanes(m);
+#endif
+#endif
     const T m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
     const T tw = T(1) + m00 + m11 + m22;
     const T tx = T(1) + m00 - m11 - m22;
@@ -106,23 +177,32 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T tz = T(1) - m00 - m11 + m22;
     const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
     const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
-    // The largest of tw, tx, ty, tz (the first on ties) as four weights, exactly one of them 1 and
-    // the others 0, and the candidate as their weighted sum: every entry is finite here, so the
-    // products by 0 and 1 are exact and the sum is the chosen candidate (up to the sign of a zero).
-    const auto ge = [](T a, T b) { return static_cast<unsigned>(a >= b); };  // 0 or 1, no short circuit
-    const unsigned pw = ge(tw, tx) & ge(tw, ty) & ge(tw, tz);
-    const unsigned px = (pw ^ 1u) & ge(tx, ty) & ge(tx, tz);
-    const unsigned py = (pw ^ 1u) & (px ^ 1u) & ge(ty, tz);
-    const unsigned pz = (pw | px | py) ^ 1u;
-    const T fw = static_cast<T>(static_cast<int>(pw)), fx = static_cast<T>(static_cast<int>(px));
-    const T fy = static_cast<T>(static_cast<int>(py)), fz = static_cast<T>(static_cast<int>(pz));
-    const quat<T> c{fw * d21 + fx * tx + fy * s01 + fz * s02, fw * d02 + fx * s01 + fy * ty + fz * s12,
-                    fw * d10 + fx * s02 + fy * s12 + fz * tz, fw * tw + fx * d21 + fy * d02 + fz * d10};
+    // The candidate of the largest of tw, tx, ty, tz (the first on ties), by a tournament: w or x,
+    // y or z, then the larger of the two winners (on a tie the earlier one wins at each stage, so
+    // this is the first largest). Each choice is a select of bits (no branch, no arithmetic).
+    const bool w_over_x = tw >= tx, y_over_z = ty >= tz;
+    const T t_wx = select_bits(w_over_x, tw, tx), t_yz = select_bits(y_over_z, ty, tz);
+    const quat<T> c_wx = select_bits(w_over_x, quat<T>{d21, d02, d10, tw}, quat<T>{tx, s01, s02, d21});
+    const quat<T> c_yz = select_bits(y_over_z, quat<T>{s01, ty, s12, d02}, quat<T>{s02, s12, tz, d10});
+    const quat<T> c = select_bits(t_wx >= t_yz, c_wx, c_yz);
     // c / |c| with w >= 0: the divisor takes the sign of c.w (a select, or 1 - 2 (c.w < 0), becomes a
     // branch with g++). The four t sum to 4, so the chosen t >= 1 and 1 <= |c|² <= 64: in range, and
     // this is normalize(c) without its guard, negated where c.w < 0.
-    const T len = std::copysign(std::sqrt(length_squared(c)), c.w);
-    return {c.x / len, c.y / len, c.z / len, c.w / len};
+    return divided(c, std::copysign(std::sqrt(length_squared(c)), c.w));
+}
+
+// try_from_mat3's fast-path test: every |column|² = 1 + d with |d| <= near_unit (a rotation matrix
+// to rounding, so every entry is finite) and det(m) > 0, all evaluated and combined into one flag
+// (one branch). Shepperd's final normalization removes any common scale, and the rest of d moves
+// the result by O(d): a few ε for a rotation rounded to T (within the accuracy bounds), O(drift)
+// for drift, as documented. NaN gives false.
+template <class T>
+HAMILTON_DETAIL_INLINE bool rotation_to_rounding(const mat3<T>& m) noexcept {
+    const auto near = [](const vec3<T>& c) {
+        return static_cast<unsigned>(std::fabs(length_squared(c) - T(1)) <= near_unit<T>);
+    };
+    return static_cast<bool>(near(m.column(0)) & near(m.column(1)) & near(m.column(2)) &
+                             static_cast<unsigned>(greater(determinant(m), T(0))));
 }
 
 // try_from_mat3 where a column's |c|² is out of squares_in_range: a zero, non-finite or extreme
@@ -140,7 +220,7 @@ std::optional<quat<T>> try_from_mat3_guarded(const mat3<T>& m) noexcept {
 // try_from_mat3 for any other m: each column normalized first (scaled model matrices, drift), with
 // the range guard of try_from_mat3_guarded for zero, non-finite or extreme columns.
 template <class T>
-HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& m) noexcept {
+std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& m) noexcept {
     const vec3<T> a0 = m.column(0), a1 = m.column(1), a2 = m.column(2);
     const T n0 = length_squared(a0), n1 = length_squared(a1), n2 = length_squared(a2);
     if (squares_in_range(n0) && squares_in_range(n1) && squares_in_range(n2)) {
@@ -149,6 +229,21 @@ HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_scaled(const mat3<T>& 
         return shepperd(u);
     }
     return try_from_mat3_guarded(m);
+}
+
+// try_from_mat3 where rotation_to_rounding(m) is false: nothing for a rotation matrix to rounding
+// with det(m) <= 0 (a reflection), else the scaled path.
+template <class T>
+HAMILTON_DETAIL_COLD std::optional<quat<T>> try_from_mat3_cold(const mat3<T>& m) noexcept {
+    if (is_near_unit(length_squared(m.column(0))) && is_near_unit(length_squared(m.column(1))) &&
+        is_near_unit(length_squared(m.column(2))))
+        return std::nullopt;
+    return try_from_mat3_scaled(m);
+}
+template <class T>
+HAMILTON_DETAIL_COLD quat<T> from_mat3_cold(const mat3<T>& m) noexcept {
+    const std::optional<quat<T>> q = try_from_mat3_cold(m);
+    return q ? *q : nan_quat<T>();
 }
 }  // namespace detail
 
