@@ -137,6 +137,147 @@ inline void divide_by_sqrt(const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, T* n,
     }
 }
 
+// nlerp's kernel in GNU vectors of four lanes, four elements at a time: the four quaternions
+// transposed into x, y, z, w vectors (8 shuffles), nlerp()'s expressions on them in the same
+// shapes (so the same bits, FMA contraction included), the lengths by sqrt_chunk, and the
+// quotients transposed back. The compilers' own vectorization of the plain loop moves each
+// component through a scalar register and back (270 instructions per four elements with SSE2).
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && HAMILTON_DETAIL_HAS_BIT_CAST
+#if __has_builtin(__builtin_shufflevector)
+#define HAMILTON_DETAIL_NLERP_LANES 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_NLERP_LANES
+#define HAMILTON_DETAIL_NLERP_LANES 0
+#endif
+// Where the array-of-structs form pays (measured): float with SSE only, or with clang (with AVX,
+// g++'s own 8- and 16-lane loop is faster), double with AVX (four doubles in one register; in two
+// SSE registers g++ spills them).
+#if defined(__x86_64__) && defined(__AVX__) && defined(__clang__)
+#define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 1 || fp_format<T> == 2)
+#elif defined(__x86_64__) && defined(__AVX__)
+#define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 2)
+#elif defined(__x86_64__) && defined(__SSE2__)
+#define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 1)
+#else
+#define HAMILTON_DETAIL_NLERP_LANES_FOR(T) false
+#endif
+template <class T>
+inline constexpr bool nlerp_lanes = HAMILTON_DETAIL_NLERP_LANES && HAMILTON_DETAIL_NLERP_LANES_FOR(T);
+template <class T>
+inline constexpr bool nlerp_soa_lanes = HAMILTON_DETAIL_NLERP_LANES && (fp_format<T> == 1 || fp_format<T> == 2);
+
+#if HAMILTON_DETAIL_NLERP_LANES
+// Vectors of Bytes bytes of T, and of the signed integers of its width (comparison masks).
+template <class T, std::size_t Bytes>
+struct lanes {
+    typedef T v4 __attribute__((vector_size(Bytes)));
+    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    typedef U u4 __attribute__((vector_size(Bytes)));
+    static constexpr std::size_t count = Bytes / sizeof(T);
+};
+// The structure-of-arrays form needs no transposes, so it takes the widest vectors there are.
+#if defined(__AVX512F__)
+inline constexpr std::size_t soa_vector_bytes = 64;
+#elif defined(__AVX__)
+inline constexpr std::size_t soa_vector_bytes = 32;
+#else
+inline constexpr std::size_t soa_vector_bytes = 16;
+#endif
+// The 4x4 transpose: rows r0..r3 (four quaternions) to columns (x, y, z, w), and back.
+#define HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, c0, c1, c2, c3)                 \
+    do {                                                                        \
+        const v4 t0_ = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);             \
+        const v4 t1_ = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);             \
+        const v4 t2_ = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);             \
+        const v4 t3_ = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);             \
+        c0 = __builtin_shufflevector(t0_, t2_, 0, 1, 4, 5);                     \
+        c1 = __builtin_shufflevector(t0_, t2_, 2, 3, 6, 7);                     \
+        c2 = __builtin_shufflevector(t1_, t3_, 0, 1, 4, 5);                     \
+        c3 = __builtin_shufflevector(t1_, t3_, 2, 3, 6, 7);                     \
+    } while (false)
+
+// A and Out: quaternion pointers (AoS) or quat_arrays views (SoA), already offset to the chunk.
+// Nothing is stored when an element needs the cold path (the driver then recomputes the chunk from
+// its inputs, which in place are the outputs).
+template <class T, class A, class Out>
+HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, const Out& out, std::size_t bulk,
+                                            std::size_t ts) noexcept {
+    constexpr bool soa = std::is_class_v<A>;  // (a __restrict pointer is no std::is_pointer for clang)
+    using L = lanes<T, soa ? soa_vector_bytes : 4 * sizeof(T)>;
+    using v4 = typename L::v4;
+    using u4 = typename L::u4;
+    using U = typename L::U;
+    constexpr std::size_t step = L::count;
+    const auto splat = [](T v) {
+        v4 r{};
+        for (std::size_t k = 0; k < step; ++k) r[k] = v;
+        return r;
+    };
+    // Two passes, every load before the first store: stores to out that a later load of a or b
+    // would have to wait for (4 KiB apart, as large allocations often are) cost g++'s AVX code 3x.
+    alignas(64) T ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk], n[anim_chunk];
+    const U sign = static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1));
+    const v4 zero = splat(T(0)), one = splat(T(1));
+    const v4 lo4 = splat(T(4) / (square_range<T>::limit * square_range<T>::limit));
+    const v4 hi4 = splat(square_range<T>::limit * square_range<T>::limit);
+    u4 in_range = __builtin_bit_cast(u4, zero) == __builtin_bit_cast(u4, zero);  // all ones
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 x, y, z, w, bx, by, bz, bw;
+        if constexpr (soa) {
+            std::memcpy(&x, a.x + i, sizeof x), std::memcpy(&y, a.y + i, sizeof y);
+            std::memcpy(&z, a.z + i, sizeof z), std::memcpy(&w, a.w + i, sizeof w);
+            std::memcpy(&bx, b.x + i, sizeof bx), std::memcpy(&by, b.y + i, sizeof by);
+            std::memcpy(&bz, b.z + i, sizeof bz), std::memcpy(&bw, b.w + i, sizeof bw);
+        } else {
+            v4 ra[4], rb[4];
+            std::memcpy(static_cast<void*>(ra), a + i, sizeof ra);
+            std::memcpy(static_cast<void*>(rb), b + i, sizeof rb);
+            HAMILTON_DETAIL_TRANSPOSE4(ra[0], ra[1], ra[2], ra[3], x, y, z, w);
+            HAMILTON_DETAIL_TRANSPOSE4(rb[0], rb[1], rb[2], rb[3], bx, by, bz, bw);
+        }
+        v4 s;
+        if (ts) std::memcpy(&s, t + i, sizeof s); else s = splat(t[0]);
+        const v4 c = x * bx + y * by + z * bz + w * bw + zero;  // dot(a, b) + 0, as flip_sign adds
+        const v4 sb = __builtin_bit_cast(v4, __builtin_bit_cast(u4, s) ^ (__builtin_bit_cast(u4, c) & sign));
+        const v4 sa = one - s;
+        const v4 xa = sa * x, ya = sa * y, za = sa * z, wa = sa * w;  // each product its own statement,
+        const v4 xb = sb * bx, yb = sb * by, zb = sb * bz, wb = sb * bw;  // as nlerp()'s operators
+        const v4 e0 = xa + xb, e1 = ya + yb, e2 = za + zb, e3 = wa + wb;
+        const v4 nn = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3;  // length_squared(e)
+        in_range &= __builtin_bit_cast(u4, nn >= lo4) & __builtin_bit_cast(u4, nn <= hi4);
+        std::memcpy(ex + i, &e0, sizeof e0);
+        std::memcpy(ey + i, &e1, sizeof e1);
+        std::memcpy(ez + i, &e2, sizeof e2);
+        std::memcpy(ew + i, &e3, sizeof e3);
+        std::memcpy(n + i, &nn, sizeof nn);
+    }
+    U all = ~U(0);
+    for (std::size_t k = 0; k < step; ++k) all &= in_range[k];
+    if (all != ~U(0)) return 1;
+    sqrt_chunk(n, bulk);
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 e0, e1, e2, e3, len;
+        std::memcpy(&e0, ex + i, sizeof e0);
+        std::memcpy(&e1, ey + i, sizeof e1);
+        std::memcpy(&e2, ez + i, sizeof e2);
+        std::memcpy(&e3, ew + i, sizeof e3);
+        std::memcpy(&len, n + i, sizeof len);
+        const v4 q0 = e0 / len, q1 = e1 / len, q2 = e2 / len, q3 = e3 / len;
+        if constexpr (soa) {
+            std::memcpy(out.x + i, &q0, sizeof q0), std::memcpy(out.y + i, &q1, sizeof q1);
+            std::memcpy(out.z + i, &q2, sizeof q2), std::memcpy(out.w + i, &q3, sizeof q3);
+        } else {
+            v4 r[4];
+            HAMILTON_DETAIL_TRANSPOSE4(q0, q1, q2, q3, r[0], r[1], r[2], r[3]);
+            std::memcpy(static_cast<void*>(out + i), r, sizeof r);
+        }
+    }
+    return 0;
+}
+#undef HAMILTON_DETAIL_TRANSPOSE4
+#endif
+
 template <quat_op Op, std::size_t TS, class T>
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kernel(
     const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT a, const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT b,
@@ -152,6 +293,8 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
             bad |= out_of_range(n[i]);
         }
         divide_by_sqrt(a, n, out, m);
+    } else if constexpr (nlerp_lanes<T>) {
+        bad = nlerp_block(a, b, t, out, bulk, TS);
     } else {
         // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
         quat<T> blend[anim_chunk];
@@ -211,9 +354,31 @@ void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::si
 
 // Elements [0, n) of one quaternion operation, chunk by chunk (the tail and any flagged chunk by the
 // single-element function). t: the weights (TS = 1) or the one weight (TS = 0).
+// nlerp's structure-of-arrays form where nlerp_block runs: on the arrays themselves, no gather.
+template <std::size_t TS, class T>
+HAMILTON_DETAIL_ANIM_NOINLINE unsigned nlerp_soa_kernel(const soa_arrays<T>& arr, const T* t, std::size_t i,
+                                                        std::size_t bulk) noexcept {
+    const auto at = [i](auto v) { return decltype(v){v.x + i, v.y + i, v.z + i, v.w + i}; };
+    return nlerp_block(at(arr.a), at(arr.b), t + i * TS, at(arr.out), bulk, TS);
+}
+template <std::size_t TS, class T>
+void run_nlerp_soa(const soa_arrays<T>& arr, const T* t, std::size_t n) noexcept {
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        std::size_t done = 0;
+        if (nlerp_soa_kernel<TS>(arr, t, i, m & ~std::size_t(15)) == 0) done = m & ~std::size_t(15);
+        for (std::size_t j = i + done; j < i + m; ++j) {
+            const quat<T> q = nlerp(quat<T>{arr.a.x[j], arr.a.y[j], arr.a.z[j], arr.a.w[j]},
+                                    quat<T>{arr.b.x[j], arr.b.y[j], arr.b.z[j], arr.b.w[j]}, t[j * TS]);
+            arr.out.x[j] = q.x, arr.out.y[j] = q.y, arr.out.z[j] = q.z, arr.out.w[j] = q.w;
+        }
+    }
+}
+
 template <quat_op Op, std::size_t TS, class T, class Arrays>
 void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
+    if constexpr (soa && Op == quat_op::nlerp && nlerp_soa_lanes<T>) return run_nlerp_soa<TS>(arr, t, n);
     constexpr bool binary = Op != quat_op::normalize;
     bool alias_a = true, alias_b = true;
     if constexpr (!soa) {
