@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cmath>
-#include <cstdint>
 #include <optional>
 #include <type_traits>
 
@@ -47,41 +46,6 @@ HAMILTON_DETAIL_INLINE quat<T> divided(const quat<T>& q, T s) noexcept {
 #endif
     {
         return {q.x / s, q.y / s, q.z / s, q.w / s};
-    }
-}
-
-// k ? a : b for T or quat<T>, chosen by masking the bits (no branch: where k varies from element to
-// element a branch mispredicts half the time, and g++ turns a floating-point ?: into one).
-template <class T>
-HAMILTON_DETAIL_INLINE T select_bits(bool k, T a, T b) noexcept {
-#if HAMILTON_DETAIL_HAS_BIT_CAST
-    if constexpr (fp_format<T> == 1 || fp_format<T> == 2) {
-        using U = std::conditional_t<fp_format<T> == 1, std::uint32_t, std::uint64_t>;
-        const U mask = U(0) - U(k);
-        return __builtin_bit_cast(T, (__builtin_bit_cast(U, a) & mask) | (__builtin_bit_cast(U, b) & ~mask));
-    } else
-#endif
-    {
-        return k ? a : b;
-    }
-}
-template <class T>
-HAMILTON_DETAIL_INLINE quat<T> select_bits(bool k, const quat<T>& a, const quat<T>& b) noexcept {
-#if (defined(__GNUC__) || defined(__clang__)) && HAMILTON_DETAIL_HAS_BIT_CAST
-    if constexpr (fp_format<T> == 1 || fp_format<T> == 2) {
-        using U = std::conditional_t<fp_format<T> == 1, std::uint32_t, std::uint64_t>;
-        typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
-        typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
-        const U k_mask = U(0) - U(k);
-        const u4 mask = {k_mask, k_mask, k_mask, k_mask};
-        const u4 r = (__builtin_bit_cast(u4, v4{a.x, a.y, a.z, a.w}) & mask) |
-                     (__builtin_bit_cast(u4, v4{b.x, b.y, b.z, b.w}) & ~mask);
-        const v4 f = __builtin_bit_cast(v4, r);
-        return {f[0], f[1], f[2], f[3]};
-    } else
-#endif
-    {
-        return {select_bits(k, a.x, b.x), select_bits(k, a.y, b.y), select_bits(k, a.z, b.z), select_bits(k, a.w, b.w)};
     }
 }
 

@@ -177,14 +177,19 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
     const T tz = T(1) - m00 - m11 + m22;
     const T s01 = m(0, 1) + m(1, 0), s02 = m(0, 2) + m(2, 0), s12 = m(1, 2) + m(2, 1);
     const T d21 = m(2, 1) - m(1, 2), d02 = m(0, 2) - m(2, 0), d10 = m(1, 0) - m(0, 1);
-    // The candidate of the largest of tw, tx, ty, tz (the first on ties), by a tournament: w or x,
-    // y or z, then the larger of the two winners (on a tie the earlier one wins at each stage, so
-    // this is the first largest). Each choice is a select of bits (no branch, no arithmetic).
-    const bool w_over_x = tw >= tx, y_over_z = ty >= tz;
-    const T t_wx = select_bits(w_over_x, tw, tx), t_yz = select_bits(y_over_z, ty, tz);
-    const quat<T> c_wx = select_bits(w_over_x, quat<T>{d21, d02, d10, tw}, quat<T>{tx, s01, s02, d21});
-    const quat<T> c_yz = select_bits(y_over_z, quat<T>{s01, ty, s12, d02}, quat<T>{s02, s12, tz, d10});
-    const quat<T> c = select_bits(t_wx >= t_yz, c_wx, c_yz);
+    // The largest of tw, tx, ty, tz (the first on ties) as four weights, exactly one of them 1 and
+    // the others 0, and the candidate as their weighted sum: every entry is finite here, so the
+    // products by 0 and 1 are exact and the sum is the chosen candidate (up to the sign of a zero).
+    // (Bit-mask selects of doubles in general registers became branches with clang.)
+    const auto ge = [](T a, T b) { return static_cast<unsigned>(a >= b); };  // 0 or 1, no short circuit
+    const unsigned pw = ge(tw, tx) & ge(tw, ty) & ge(tw, tz);
+    const unsigned px = (pw ^ 1u) & ge(tx, ty) & ge(tx, tz);
+    const unsigned py = (pw ^ 1u) & (px ^ 1u) & ge(ty, tz);
+    const unsigned pz = (pw | px | py) ^ 1u;
+    const T fw = static_cast<T>(static_cast<int>(pw)), fx = static_cast<T>(static_cast<int>(px));
+    const T fy = static_cast<T>(static_cast<int>(py)), fz = static_cast<T>(static_cast<int>(pz));
+    const quat<T> c{fw * d21 + fx * tx + fy * s01 + fz * s02, fw * d02 + fx * s01 + fy * ty + fz * s12,
+                    fw * d10 + fx * s02 + fy * s12 + fz * tz, fw * tw + fx * d21 + fy * d02 + fz * d10};
     // c / |c| with w >= 0: the divisor takes the sign of c.w (a select, or 1 - 2 (c.w < 0), becomes a
     // branch with g++). The four t sum to 4, so the chosen t >= 1 and 1 <= |c|² <= 64: in range, and
     // this is normalize(c) without its guard, negated where c.w < 0.
