@@ -31,6 +31,24 @@ constexpr quat<T> nan_quat() noexcept {
 }  // namespace detail
 
 namespace detail {
+// q / s component by component: the four correctly rounded quotients q.x / s, ..., the same bits,
+// as one packed division (two for double without AVX) where the compiler has GNU vector types.
+// Divisions are the cost of normalize, nlerp and from_mat3, and neither compiler packs four scalar
+// divisions of a quaternion into one by itself.
+template <class T>
+HAMILTON_DETAIL_INLINE quat<T> divided(const quat<T>& q, T s) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
+        const v4 r = v4{q.x, q.y, q.z, q.w} / v4{s, s, s, s};
+        return {r[0], r[1], r[2], r[3]};
+    } else
+#endif
+    {
+        return {q.x / s, q.y / s, q.z / s, q.w / s};
+    }
+}
+
 // try_normalize where |q|² is out of squares_in_range: NaN, zero, infinite or extreme components.
 // Out of line and cold, so the common-case fast path stays small enough to inline.
 template <class T>
@@ -43,8 +61,7 @@ HAMILTON_DETAIL_COLD std::optional<quat<T>> try_normalize_guarded(const quat<T>&
         return try_normalize_guarded(quat<T>{unit(q.x), unit(q.y), unit(q.z), unit(q.w)});
     }
     const quat<T> u = scaled(q, square_scale(m));
-    const T len = std::sqrt(length_squared(u));
-    return quat<T>{u.x / len, u.y / len, u.z / len, u.w / len};
+    return divided(u, std::sqrt(length_squared(u)));
 }
 // normalize where |q|² is out of squares_in_range (out of line and cold, as above).
 template <class T>
