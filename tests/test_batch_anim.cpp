@@ -261,6 +261,37 @@ TEMPLATE_TEST_CASE("skinning palettes equal to_mat4(q[i], t[i]) and to_mat3 with
     }
 }
 
+// An output larger than detail::palette_stream_bytes takes the non-temporal stores (x86): the same
+// bits, from both an aligned and a misaligned (plain-store) start.
+TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i], t[i]) bitwise", "[batch]", float,
+                   double) {
+    using T = TestType;
+    rng g(606);
+    const std::size_t n = hamilton::detail::palette_stream_bytes / (12 * sizeof(T)) + 33;
+    const std::vector<quat<T>> q = inputs<T>(g, n);
+    std::vector<vec3<T>> t(n);
+    for (std::size_t i = 0; i < n; ++i) t[i] = random_vec3<T>(g, T(50));
+    std::vector<mat4<T>> m4(n + 1);
+    std::vector<T> rows(12 * n + 8, T(7));
+    for (std::size_t offset : {std::size_t(0), std::size_t(1)}) {
+        INFO("offset " << offset);
+        to_mat4(q.data(), t.data(), m4.data() + offset, n - offset);
+        to_rows3x4(q.data(), t.data(), rows.data() + offset, n - offset);
+        bool ok = true;
+        for (std::size_t i = 0; i + offset < n; ++i) {
+            const mat4<T> want = to_mat4(q[i], t[i]);
+            const long double mag = std::max((long double)length(t[i]), 1.0L);
+            for (std::size_t r = 0; r < 4; ++r)
+                for (std::size_t c = 0; c < 4; ++c) {
+                    ok = ok && same_value(m4[i + offset](r, c), want(r, c), mag);
+                    if (r < 3) ok = ok && same_value(rows[offset + 12 * i + 4 * r + c], want(r, c), mag);
+                }
+        }
+        CHECK(ok);
+    }
+    CHECK(rows[12 * n] == T(7));
+}
+
 TEMPLATE_TEST_CASE("batch rotate of pairs in the structure-of-arrays layout equals rotate(q[i], v[i]) bitwise",
                    "[batch]", HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;

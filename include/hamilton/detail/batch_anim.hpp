@@ -31,7 +31,7 @@
 #include "traits.hpp"
 
 #if defined(__SSE2__) || defined(_M_X64)
-#include <immintrin.h>  // sqrt of a block only (see sqrt_block)
+#include <immintrin.h>  // sqrt of a block (sqrt_chunk), the palettes' transposed stores
 #endif
 
 // __restrict is honoured on a function's own parameters (and forgotten once it is inlined), so the
@@ -258,15 +258,20 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
 enum class palette_scale { none, uniform, per_axis };
 enum class palette_layout { mat4_columns, rows3x4 };
 
+// Column c of m times s[c] (the entries spelled out: g++ -O2 does not unroll loops before vectorizing).
+template <class T>
+constexpr void scale_columns(mat3<T>& m, T s0, T s1, T s2) noexcept {
+    T* d = m.data;
+    d[0] = d[0] * s0, d[1] = d[1] * s0, d[2] = d[2] * s0;
+    d[3] = d[3] * s1, d[4] = d[4] * s1, d[5] = d[5] * s1;
+    d[6] = d[6] * s2, d[7] = d[7] * s2, d[8] = d[8] * s2;
+}
 template <palette_scale S, class T>
 constexpr void scale_columns(mat3<T>& m, const T* uniform, const vec3<T>* axes, std::size_t i) noexcept {
     if constexpr (S == palette_scale::uniform) {
-        const T s = uniform[i];
-        for (T& e : m.data) e = e * s;
+        scale_columns(m, uniform[i], uniform[i], uniform[i]);
     } else if constexpr (S == palette_scale::per_axis) {
-        const T s[3] = {axes[i].x, axes[i].y, axes[i].z};
-        for (std::size_t c = 0; c < 3; ++c)
-            for (std::size_t r = 0; r < 3; ++r) m.data[3 * c + r] = m.data[3 * c + r] * s[c];
+        scale_columns(m, axes[i].x, axes[i].y, axes[i].z);
     } else {
         (void)m, (void)uniform, (void)axes, (void)i;
     }
@@ -288,40 +293,163 @@ inline void write_palette(Out* out, std::size_t i, const mat3<T>& m, const vec3<
     }
 }
 
-// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags.
-template <palette_scale S, palette_layout L, class T, class Out>
+// The chunk of a palette kernel in the structure-of-arrays layout: e[k][i] is entry k of element i's
+// 3x3 part (column-major, scaled), e[9 + c][i] its translation's component c.
+template <class T>
+struct palette_block {
+    alignas(64) T e[12][anim_chunk];
+};
+
+// Element i of a block written out as write_palette does, one T at a time (the portable form).
+template <palette_layout L, class T, class Out>
+inline void write_palette_plain(const palette_block<T>& b, Out* out, std::size_t m) noexcept {
+    for (std::size_t i = 0; i < m; ++i) {
+        mat3<T> r;
+        for (std::size_t k = 0; k < 9; ++k) r.data[k] = b.e[k][i];
+        write_palette<L>(out, i, r, vec3<T>{b.e[9][i], b.e[10][i], b.e[11][i]});
+    }
+}
+
+#if defined(__SSE2__) || defined(_M_X64)
+// The write-out as 4x4 (float) or 2x2 (double) transposes of the block, so every store is a whole
+// 16-byte row or column; Stream: non-temporal stores (out 16-byte aligned), for outputs far larger
+// than the caches, where an ordinary store first reads the line it overwrites.
+template <bool Stream>
+inline void store_block(float* p, __m128 v) noexcept {
+    if constexpr (Stream) _mm_stream_ps(p, v);
+    else _mm_storeu_ps(p, v);
+}
+template <bool Stream>
+inline void store_block(double* p, __m128d v) noexcept {
+    if constexpr (Stream) _mm_stream_pd(p, v);
+    else _mm_storeu_pd(p, v);
+}
+// Four vectors of four elements each into the four elements' 4-vectors: d + j * stride gets
+// (a[j], b[j], c[j], e[j]).
+template <bool Stream>
+inline void transpose_store(__m128 a, __m128 b, __m128 c, __m128 e, float* d, std::size_t stride) noexcept {
+    const __m128 t0 = _mm_unpacklo_ps(a, b), t1 = _mm_unpacklo_ps(c, e);
+    const __m128 t2 = _mm_unpackhi_ps(a, b), t3 = _mm_unpackhi_ps(c, e);
+    store_block<Stream>(d, _mm_movelh_ps(t0, t1));
+    store_block<Stream>(d + stride, _mm_movehl_ps(t1, t0));
+    store_block<Stream>(d + 2 * stride, _mm_movelh_ps(t2, t3));
+    store_block<Stream>(d + 3 * stride, _mm_movehl_ps(t3, t2));
+}
+// Two elements: d + j * stride gets (a[j], b[j], c[j], e[j]) as two pairs.
+template <bool Stream>
+inline void transpose_store(__m128d a, __m128d b, __m128d c, __m128d e, double* d, std::size_t stride) noexcept {
+    store_block<Stream>(d, _mm_unpacklo_pd(a, b));
+    store_block<Stream>(d + 2, _mm_unpacklo_pd(c, e));
+    store_block<Stream>(d + stride, _mm_unpackhi_pd(a, b));
+    store_block<Stream>(d + stride + 2, _mm_unpackhi_pd(c, e));
+}
+inline __m128 load_block(const float* p) noexcept { return _mm_load_ps(p); }
+inline __m128d load_block(const double* p) noexcept { return _mm_load_pd(p); }
+inline __m128 splat_block(float v) noexcept { return _mm_set1_ps(v); }
+inline __m128d splat_block(double v) noexcept { return _mm_set1_pd(v); }
+
+template <palette_layout L, bool Stream, class T>
+inline void write_palette_sse(const palette_block<T>& b, T* out, std::size_t m) noexcept {
+    constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
+    const auto zero = splat_block(T(0)), one = splat_block(T(1));
+    for (std::size_t i = 0; i < m; i += w) {
+        const auto ld = [&](std::size_t k) { return load_block(b.e[k] + i); };
+        if constexpr (L == palette_layout::mat4_columns) {
+            T* d = out + 16 * i;
+            transpose_store<Stream>(ld(0), ld(1), ld(2), zero, d, 16);
+            transpose_store<Stream>(ld(3), ld(4), ld(5), zero, d + 4, 16);
+            transpose_store<Stream>(ld(6), ld(7), ld(8), zero, d + 8, 16);
+            transpose_store<Stream>(ld(9), ld(10), ld(11), one, d + 12, 16);
+        } else {
+            T* d = out + 12 * i;
+            transpose_store<Stream>(ld(0), ld(3), ld(6), ld(9), d, 12);
+            transpose_store<Stream>(ld(1), ld(4), ld(7), ld(10), d + 4, 12);
+            transpose_store<Stream>(ld(2), ld(5), ld(8), ld(11), d + 8, 12);
+        }
+    }
+}
+#endif
+
+// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
+// passes over the chunk: the inputs split into component arrays, to_mat3's fast path on those (a
+// unit-stride loop every compiler vectorizes), and the write-out. One loop doing all three makes
+// the compilers gather and scatter 16 strided streams (clang -O3 -march=native: 64 vscatterqps a
+// chunk, 5x slower than this).
+template <palette_scale S, palette_layout L, bool Stream, class T, class Out>
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_kernel(
     const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT t,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
     Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
-    unsigned bad = 0;
-    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
-        const quat<T> e = load(q, i);
+    const std::size_t bulk = m & ~std::size_t(15);
+    alignas(64) T qx[anim_chunk], qy[anim_chunk], qz[anim_chunk], qw[anim_chunk];
+    palette_block<T> b;
+    for (std::size_t i = 0; i < bulk; ++i) qx[i] = q[i].x, qy[i] = q[i].y, qz[i] = q[i].z, qw[i] = q[i].w;
+    for (std::size_t i = 0; i < bulk; ++i) b.e[9][i] = t[i].x, b.e[10][i] = t[i].y, b.e[11][i] = t[i].z;
+    // The per-axis scales split the same way (a loop of strided loads of its own, so that the
+    // arithmetic below stays unit-stride); they go through the rotation's entries' arrays first.
+    alignas(64) T sx[anim_chunk], sy[anim_chunk], sz[anim_chunk];
+    if constexpr (S == palette_scale::per_axis)
+        for (std::size_t i = 0; i < bulk; ++i) sx[i] = axes[i].x, sy[i] = axes[i].y, sz[i] = axes[i].z;
+    // The flags in an integer as wide as T: g++ -O2 does not narrow a vector of double compares.
+    using flag = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+    flag bad = 0;
+    for (std::size_t i = 0; i < bulk; ++i) {
+        const quat<T> e{qx[i], qy[i], qz[i], qw[i]};
         const T n = length_squared(e);  // to_mat3's fast path
-        bad |= static_cast<unsigned>(!is_near_unit(n));
+        bad |= static_cast<flag>(!is_near_unit(n));
         mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
-        scale_columns<S>(r, uniform, axes, i);
-        write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
+        if constexpr (S == palette_scale::uniform) scale_columns(r, uniform[i], uniform[i], uniform[i]);
+        if constexpr (S == palette_scale::per_axis) scale_columns(r, sx[i], sy[i], sz[i]);
+        // Spelled out: g++ -O2 does not unroll a loop over k before vectorizing the loop over i.
+        b.e[0][i] = r.data[0], b.e[1][i] = r.data[1], b.e[2][i] = r.data[2];
+        b.e[3][i] = r.data[3], b.e[4][i] = r.data[4], b.e[5][i] = r.data[5];
+        b.e[6][i] = r.data[6], b.e[7][i] = r.data[7], b.e[8][i] = r.data[8];
     }
-    return bad;
+#if defined(__SSE2__) || defined(_M_X64)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        T* d;
+        if constexpr (L == palette_layout::mat4_columns) d = out->data;
+        else d = out;
+        write_palette_sse<L, Stream>(b, d, bulk);
+    } else {
+        write_palette_plain<L>(b, out, bulk);
+    }
+#else
+    write_palette_plain<L>(b, out, bulk);
+#endif
+    return static_cast<unsigned>(bad != 0);
 }
+
+// Outputs of more bytes than this are written with non-temporal stores (where the target has them).
+inline constexpr std::size_t palette_stream_bytes = std::size_t(8) << 20;
 
 template <palette_scale S, palette_layout L, class T, class Out>
 void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>* axes, Out* out,
              std::size_t n) noexcept {
+    bool stream = false;
+#if defined(__SSE2__) || defined(_M_X64)
+    constexpr std::size_t out_size = L == palette_layout::mat4_columns ? sizeof(Out) : 12 * sizeof(T);
+    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > palette_stream_bytes &&
+             reinterpret_cast<std::uintptr_t>(static_cast<const void*>(out)) % 16 == 0;
+#endif
     for (std::size_t i = 0; i < n; i += anim_chunk) {
         const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
         const T* u = S == palette_scale::uniform ? uniform + i : nullptr;
         const vec3<T>* ax = S == palette_scale::per_axis ? axes + i : nullptr;
         Out* o = L == palette_layout::mat4_columns ? out + i : out + 12 * i;
         std::size_t done = 0;
-        if (palette_kernel<S, L>(q + i, t + i, u, ax, o, m) == 0) done = m & ~std::size_t(15);
+        const unsigned bad = stream ? palette_kernel<S, L, true>(q + i, t + i, u, ax, o, m)
+                                    : palette_kernel<S, L, false>(q + i, t + i, u, ax, o, m);
+        if (bad == 0) done = m & ~std::size_t(15);
         for (std::size_t j = done; j < m; ++j) {
             mat3<T> r = to_mat3(q[i + j]);
             scale_columns<S>(r, u, ax, j);
             write_palette<L>(o, j, r, t[i + j]);
         }
     }
+#if defined(__SSE2__) || defined(_M_X64)
+    if (stream) _mm_sfence();  // the non-temporal stores ordered before what follows
+#endif
 }
 
 // slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
