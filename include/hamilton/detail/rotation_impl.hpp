@@ -38,19 +38,16 @@ constexpr bool is_near_unit(T n) noexcept {  // both compares evaluated: no bran
                              static_cast<unsigned>(n - T(1) >= -near_unit<T>));
 }
 
-// The rotation matrix of q with s = 2 / |q|² given: s folded into one factor of each product
-// (s x, s y, s z: 3 multiplies), so the 9 products come out scaled, 12 multiplies in all where
-// scaling the products or their 9 sums takes 18 (GLM's 9 products and 9 doublings are 18 too).
-// NaN s gives an all-NaN matrix.
+// The rotation matrix of q with s = 2 / |q|² given: the 9 products scaled once, as the 9 sums they
+// form (GLM's count plus 9 scalings). NaN s gives an all-NaN matrix.
 template <class T>
 constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
-    const T sx = s * q.x, sy = s * q.y, sz = s * q.z;
-    const T xx = q.x * sx, yy = q.y * sy, zz = q.z * sz;
-    const T xy = q.x * sy, xz = q.x * sz, yz = q.y * sz;
-    const T wx = q.w * sx, wy = q.w * sy, wz = q.w * sz;
-    return {vec3<T>{T(1) - (yy + zz), xy + wz, xz - wy},   // column 0: image of x
-            vec3<T>{xy - wz, T(1) - (xx + zz), yz + wx},   // column 1: image of y
-            vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
+    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
+    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
+    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
+    return {vec3<T>{T(1) - s * (yy + zz), s * (xy + wz), s * (xz - wy)},   // column 0: image of x
+            vec3<T>{s * (xy - wz), T(1) - s * (xx + zz), s * (yz + wx)},   // column 1: image of y
+            vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};  // column 2: image of z
 }
 
 // The rotation matrix of q with s = 2 / |q|² given, each product scaled (the cold path's formula,
