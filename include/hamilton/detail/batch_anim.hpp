@@ -147,10 +147,13 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
         for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
     } else if constexpr (Op == quat_op::normalize) {
         T n[anim_chunk];
+        // The flags as wide as T: g++ -O2 does not narrow a vector of double compares to unsigned.
+        std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t> wide = 0;
         for (std::size_t i = 0; i < bulk; ++i) {
             n[i] = length_squared(load(a, i));
-            bad |= out_of_range(n[i]);
+            wide |= out_of_range(n[i]);
         }
+        bad = static_cast<unsigned>(wide != 0);
         divide_by_sqrt(a, n, out, m);
     } else {
         // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
@@ -209,12 +212,64 @@ void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::si
     }
 }
 
+// normalize() of the structure-of-arrays form without leaving it: unit-stride loops on the four
+// arrays (gathering a chunk into quaternions and scattering it back cost more than the arithmetic).
+// The same expressions as quat_kernel's normalize. The flags are as wide as T: g++ -O2 does not
+// narrow a vector of double compares to unsigned.
+template <class T>
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned normalize_soa_kernel(
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT x, const T* HAMILTON_DETAIL_ANIM_RESTRICT y,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT z, const T* HAMILTON_DETAIL_ANIM_RESTRICT w,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy, T* HAMILTON_DETAIL_ANIM_RESTRICT oz,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT ow, std::size_t m) noexcept {
+    using flag = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
+    const std::size_t bulk = m & ~std::size_t(15);
+    alignas(64) T n[anim_chunk];
+    flag bad = 0;
+    for (std::size_t i = 0; i < bulk; ++i) {
+        n[i] = length_squared(quat<T>{x[i], y[i], z[i], w[i]});
+        bad |= static_cast<flag>(out_of_range(n[i]));
+    }
+    sqrt_chunk(n, bulk);
+    for (std::size_t i = 0; i < bulk; ++i) {
+        const T len = n[i];
+        ox[i] = x[i] / len, oy[i] = y[i] / len, oz[i] = z[i] / len, ow[i] = w[i] / len;
+    }
+    return static_cast<unsigned>(bad != 0);
+}
+
+template <class T>
+void normalize_soa(const quat_arrays<const T>& in, const quat_arrays<T>& out, std::size_t n) noexcept {
+    const bool in_place = out.x == in.x;  // otherwise disjoint (batch.hpp's precondition)
+    alignas(64) T cx[anim_chunk], cy[anim_chunk], cz[anim_chunk], cw[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const T *x = in.x + i, *y = in.y + i, *z = in.z + i, *w = in.w + i;
+        if (in_place) {  // the kernel's pointers must not alias: read a copy of the chunk
+            std::memcpy(cx, x, m * sizeof(T)), std::memcpy(cy, y, m * sizeof(T));
+            std::memcpy(cz, z, m * sizeof(T)), std::memcpy(cw, w, m * sizeof(T));
+            x = cx, y = cy, z = cz, w = cw;
+        }
+        std::size_t done = 0;
+        if (normalize_soa_kernel(x, y, z, w, out.x + i, out.y + i, out.z + i, out.w + i, m) == 0)
+            done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) {
+            const quat<T> r = normalize(quat<T>{x[j], y[j], z[j], w[j]});
+            out.x[i + j] = r.x, out.y[i + j] = r.y, out.z[i + j] = r.z, out.w[i + j] = r.w;
+        }
+    }
+}
+
 // Elements [0, n) of one quaternion operation, chunk by chunk (the tail and any flagged chunk by the
 // single-element function). t: the weights (TS = 1) or the one weight (TS = 0).
 template <quat_op Op, std::size_t TS, class T, class Arrays>
 void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
     constexpr bool binary = Op != quat_op::normalize;
+    if constexpr (soa && Op == quat_op::normalize) {
+        (void)t;
+        return normalize_soa<T>(arr.a, arr.out, n);
+    }
     bool alias_a = true, alias_b = true;
     if constexpr (!soa) {
         alias_a = arr.out == arr.a;
