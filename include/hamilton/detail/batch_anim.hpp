@@ -83,6 +83,25 @@ constexpr unsigned out_of_range(T n) noexcept {
            static_cast<unsigned>(!(n <= square_range<T>::limit * square_range<T>::limit));
 }
 
+// The two tests above and is_near_unit's as T, 1 where the element needs the cold path, stored per
+// element and tested afterwards (any_flag): g++ -O2 vectorizes neither a narrowing of double
+// compares to a 32-bit flag nor a select of 64-bit integers, either of which keeps the whole loop
+// scalar; a select between two doubles it does vectorize.
+template <class T>
+constexpr T out_of_range_flag(T n) noexcept {
+    return out_of_range(n) ? T(1) : T(0);
+}
+template <class T>
+constexpr T not_near_unit_flag(T n) noexcept {
+    return is_near_unit(n) ? T(0) : T(1);
+}
+template <class T>
+inline unsigned any_flag(const T* f, std::size_t m) noexcept {
+    unsigned r = 0;
+    for (std::size_t i = 0; i < m; ++i) r |= static_cast<unsigned>(f[i] != T(0));
+    return r;
+}
+
 // v[j] = std::sqrt(v[j]) for j < m, m a multiple of 16. std::sqrt is a library call that may set
 // errno, which keeps g++ and clang 14 from vectorizing it unless the user passes -fno-math-errno;
 // the vector instructions are correctly rounded like it, so the results are the same bits.
@@ -147,13 +166,12 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
         for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
     } else if constexpr (Op == quat_op::normalize) {
         T n[anim_chunk];
-        // The flags as wide as T: g++ -O2 does not narrow a vector of double compares to unsigned.
-        std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t> wide = 0;
+        T f[anim_chunk];
         for (std::size_t i = 0; i < bulk; ++i) {
             n[i] = length_squared(load(a, i));
-            wide |= out_of_range(n[i]);
+            f[i] = out_of_range_flag(n[i]);
         }
-        bad = static_cast<unsigned>(wide != 0);
+        bad = any_flag(f, bulk);
         divide_by_sqrt(a, n, out, m);
     } else {
         // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
@@ -214,28 +232,26 @@ void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::si
 
 // normalize() of the structure-of-arrays form without leaving it: unit-stride loops on the four
 // arrays (gathering a chunk into quaternions and scattering it back cost more than the arithmetic).
-// The same expressions as quat_kernel's normalize. The flags are as wide as T: g++ -O2 does not
-// narrow a vector of double compares to unsigned.
+// The same expressions as quat_kernel's normalize.
 template <class T>
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned normalize_soa_kernel(
     const T* HAMILTON_DETAIL_ANIM_RESTRICT x, const T* HAMILTON_DETAIL_ANIM_RESTRICT y,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT z, const T* HAMILTON_DETAIL_ANIM_RESTRICT w,
     T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy, T* HAMILTON_DETAIL_ANIM_RESTRICT oz,
     T* HAMILTON_DETAIL_ANIM_RESTRICT ow, std::size_t m) noexcept {
-    using flag = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
     const std::size_t bulk = m & ~std::size_t(15);
     alignas(64) T n[anim_chunk];
-    flag bad = 0;
+    alignas(64) T f[anim_chunk];
     for (std::size_t i = 0; i < bulk; ++i) {
         n[i] = length_squared(quat<T>{x[i], y[i], z[i], w[i]});
-        bad |= static_cast<flag>(out_of_range(n[i]));
+        f[i] = out_of_range_flag(n[i]);
     }
     sqrt_chunk(n, bulk);
     for (std::size_t i = 0; i < bulk; ++i) {
         const T len = n[i];
         ox[i] = x[i] / len, oy[i] = y[i] / len, oz[i] = z[i] / len, ow[i] = w[i] / len;
     }
-    return static_cast<unsigned>(bad != 0);
+    return any_flag(f, bulk);
 }
 
 template <class T>
@@ -357,7 +373,7 @@ struct palette_block {
 
 // Element i of a block written out as write_palette does, one T at a time (the portable form).
 template <palette_layout L, class T, class Out>
-inline void write_palette_plain(const palette_block<T>& b, Out* out, std::size_t m) noexcept {
+HAMILTON_DETAIL_INLINE void write_palette_plain(const palette_block<T>& b, Out* out, std::size_t m) noexcept {
     for (std::size_t i = 0; i < m; ++i) {
         mat3<T> r;
         for (std::size_t k = 0; k < 9; ++k) r.data[k] = b.e[k][i];
@@ -404,7 +420,7 @@ inline __m128 splat_block(float v) noexcept { return _mm_set1_ps(v); }
 inline __m128d splat_block(double v) noexcept { return _mm_set1_pd(v); }
 
 template <palette_layout L, bool Stream, class T>
-inline void write_palette_sse(const palette_block<T>& b, T* out, std::size_t m) noexcept {
+HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out, std::size_t m) noexcept {
     constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
     const auto zero = splat_block(T(0)), one = splat_block(T(1));
     for (std::size_t i = 0; i < m; i += w) {
@@ -445,13 +461,11 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     alignas(64) T sx[anim_chunk], sy[anim_chunk], sz[anim_chunk];
     if constexpr (S == palette_scale::per_axis)
         for (std::size_t i = 0; i < bulk; ++i) sx[i] = axes[i].x, sy[i] = axes[i].y, sz[i] = axes[i].z;
-    // The flags in an integer as wide as T: g++ -O2 does not narrow a vector of double compares.
-    using flag = std::conditional_t<sizeof(T) == 8, std::uint64_t, std::uint32_t>;
-    flag bad = 0;
+    alignas(64) T f[anim_chunk];
     for (std::size_t i = 0; i < bulk; ++i) {
         const quat<T> e{qx[i], qy[i], qz[i], qw[i]};
         const T n = length_squared(e);  // to_mat3's fast path
-        bad |= static_cast<flag>(!is_near_unit(n));
+        f[i] = not_near_unit_flag(n);
         mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
         if constexpr (S == palette_scale::uniform) scale_columns(r, uniform[i], uniform[i], uniform[i]);
         if constexpr (S == palette_scale::per_axis) scale_columns(r, sx[i], sy[i], sz[i]);
@@ -472,7 +486,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
 #else
     write_palette_plain<L>(b, out, bulk);
 #endif
-    return static_cast<unsigned>(bad != 0);
+    return any_flag(f, bulk);
 }
 
 // Outputs of more bytes than this are written with non-temporal stores (where the target has them).
