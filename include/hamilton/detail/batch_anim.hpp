@@ -452,6 +452,22 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
     Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
     const std::size_t bulk = m & ~std::size_t(15);
+#if !defined(__AVX__)
+    // double in 16-byte vectors: the three passes cost more than the arithmetic they let the compiler
+    // vectorize (measured, g++ -O2: 5.1 ns against 4.1 ns a matrix); one pass, element by element.
+    if constexpr (std::is_same_v<T, double>) {
+        unsigned bad = 0;
+        for (std::size_t i = 0; i < bulk; ++i) {
+            const quat<T> e = load(q, i);
+            const T n = length_squared(e);
+            bad |= static_cast<unsigned>(!is_near_unit(n));
+            mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
+            scale_columns<S>(r, uniform, axes, i);
+            write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
+        }
+        return bad;
+    }
+#endif
     alignas(64) T qx[anim_chunk], qy[anim_chunk], qz[anim_chunk], qw[anim_chunk];
     palette_block<T> b;
     for (std::size_t i = 0; i < bulk; ++i) qx[i] = q[i].x, qy[i] = q[i].y, qz[i] = q[i].z, qw[i] = q[i].w;
