@@ -98,7 +98,7 @@ constexpr T not_near_unit_flag(T n) noexcept {
 template <class T>
 inline unsigned any_flag(const T* f, std::size_t m) noexcept {
     unsigned r = 0;
-    for (std::size_t i = 0; i < m; ++i) r |= static_cast<unsigned>(f[i] != T(0));
+    for (std::size_t i = 0; i < m; ++i) r |= static_cast<unsigned>(f[i] > T(0));  // each 0 or 1
     return r;
 }
 
