@@ -31,7 +31,7 @@
 #include "traits.hpp"
 
 #if defined(__SSE2__) || defined(_M_X64)
-#include <immintrin.h>  // sqrt of a block only (see sqrt_block)
+#include <immintrin.h>  // sqrt of a block (sqrt_chunk), the palettes' transposed stores
 #endif
 
 // __restrict is honoured on a function's own parameters (and forgotten once it is inlined), so the
@@ -81,6 +81,25 @@ template <class T>
 constexpr unsigned out_of_range(T n) noexcept {
     return static_cast<unsigned>(!(n >= T(4) / (square_range<T>::limit * square_range<T>::limit))) |
            static_cast<unsigned>(!(n <= square_range<T>::limit * square_range<T>::limit));
+}
+
+// The two tests above and is_near_unit's as T, 1 where the element needs the cold path, stored per
+// element and tested afterwards (any_flag): g++ -O2 vectorizes neither a narrowing of double
+// compares to a 32-bit flag nor a select of 64-bit integers, either of which keeps the whole loop
+// scalar; a select between two doubles it does vectorize.
+template <class T>
+constexpr T out_of_range_flag(T n) noexcept {
+    return out_of_range(n) ? T(1) : T(0);
+}
+template <class T>
+constexpr T not_near_unit_flag(T n) noexcept {
+    return is_near_unit(n) ? T(0) : T(1);
+}
+template <class T>
+inline unsigned any_flag(const T* f, std::size_t m) noexcept {
+    unsigned r = 0;
+    for (std::size_t i = 0; i < m; ++i) r |= static_cast<unsigned>(f[i] > T(0));  // each 0 or 1
+    return r;
 }
 
 // v[j] = std::sqrt(v[j]) for j < m, m a multiple of 16. std::sqrt is a library call that may set
@@ -288,10 +307,12 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
         for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
     } else if constexpr (Op == quat_op::normalize) {
         T n[anim_chunk];
+        T f[anim_chunk];
         for (std::size_t i = 0; i < bulk; ++i) {
             n[i] = length_squared(load(a, i));
-            bad |= out_of_range(n[i]);
+            f[i] = out_of_range_flag(n[i]);
         }
+        bad = any_flag(f, bulk);
         divide_by_sqrt(a, n, out, m);
     } else if constexpr (nlerp_lanes<T>) {
         bad = nlerp_block(a, b, t, out, bulk, TS);
@@ -352,6 +373,52 @@ void scatter(const quat<T>* src, std::size_t m, const quat_arrays<T>& v, std::si
     }
 }
 
+// normalize() of the structure-of-arrays form without leaving it: unit-stride loops on the four
+// arrays (gathering a chunk into quaternions and scattering it back cost more than the arithmetic).
+// The same expressions as quat_kernel's normalize.
+template <class T>
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned normalize_soa_kernel(
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT x, const T* HAMILTON_DETAIL_ANIM_RESTRICT y,
+    const T* HAMILTON_DETAIL_ANIM_RESTRICT z, const T* HAMILTON_DETAIL_ANIM_RESTRICT w,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy, T* HAMILTON_DETAIL_ANIM_RESTRICT oz,
+    T* HAMILTON_DETAIL_ANIM_RESTRICT ow, std::size_t m) noexcept {
+    const std::size_t bulk = m & ~std::size_t(15);
+    alignas(64) T n[anim_chunk];
+    alignas(64) T f[anim_chunk];
+    for (std::size_t i = 0; i < bulk; ++i) {
+        n[i] = length_squared(quat<T>{x[i], y[i], z[i], w[i]});
+        f[i] = out_of_range_flag(n[i]);
+    }
+    sqrt_chunk(n, bulk);
+    for (std::size_t i = 0; i < bulk; ++i) {
+        const T len = n[i];
+        ox[i] = x[i] / len, oy[i] = y[i] / len, oz[i] = z[i] / len, ow[i] = w[i] / len;
+    }
+    return any_flag(f, bulk);
+}
+
+template <class T>
+void normalize_soa(const quat_arrays<const T>& in, const quat_arrays<T>& out, std::size_t n) noexcept {
+    const bool in_place = out.x == in.x;  // otherwise disjoint (batch.hpp's precondition)
+    alignas(64) T cx[anim_chunk], cy[anim_chunk], cz[anim_chunk], cw[anim_chunk];
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        const T *x = in.x + i, *y = in.y + i, *z = in.z + i, *w = in.w + i;
+        if (in_place) {  // the kernel's pointers must not alias: read a copy of the chunk
+            std::memcpy(cx, x, m * sizeof(T)), std::memcpy(cy, y, m * sizeof(T));
+            std::memcpy(cz, z, m * sizeof(T)), std::memcpy(cw, w, m * sizeof(T));
+            x = cx, y = cy, z = cz, w = cw;
+        }
+        std::size_t done = 0;
+        if (normalize_soa_kernel(x, y, z, w, out.x + i, out.y + i, out.z + i, out.w + i, m) == 0)
+            done = m & ~std::size_t(15);
+        for (std::size_t j = done; j < m; ++j) {
+            const quat<T> r = normalize(quat<T>{x[j], y[j], z[j], w[j]});
+            out.x[i + j] = r.x, out.y[i + j] = r.y, out.z[i + j] = r.z, out.w[i + j] = r.w;
+        }
+    }
+}
+
 // Elements [0, n) of one quaternion operation, chunk by chunk (the tail and any flagged chunk by the
 // single-element function). t: the weights (TS = 1) or the one weight (TS = 0).
 // nlerp's structure-of-arrays form where nlerp_block runs: on the arrays themselves, no gather.
@@ -380,6 +447,10 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
     if constexpr (soa && Op == quat_op::nlerp && nlerp_soa_lanes<T>) return run_nlerp_soa<TS>(arr, t, n);
     constexpr bool binary = Op != quat_op::normalize;
+    if constexpr (soa && Op == quat_op::normalize) {
+        (void)t;
+        return normalize_soa<T>(arr.a, arr.out, n);
+    }
     bool alias_a = true, alias_b = true;
     if constexpr (!soa) {
         alias_a = arr.out == arr.a;
@@ -423,15 +494,20 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
 enum class palette_scale { none, uniform, per_axis };
 enum class palette_layout { mat4_columns, rows3x4 };
 
+// Column c of m times s[c] (the entries spelled out: g++ -O2 does not unroll loops before vectorizing).
+template <class T>
+constexpr void scale_columns(mat3<T>& m, T s0, T s1, T s2) noexcept {
+    T* d = m.data;
+    d[0] = d[0] * s0, d[1] = d[1] * s0, d[2] = d[2] * s0;
+    d[3] = d[3] * s1, d[4] = d[4] * s1, d[5] = d[5] * s1;
+    d[6] = d[6] * s2, d[7] = d[7] * s2, d[8] = d[8] * s2;
+}
 template <palette_scale S, class T>
 constexpr void scale_columns(mat3<T>& m, const T* uniform, const vec3<T>* axes, std::size_t i) noexcept {
     if constexpr (S == palette_scale::uniform) {
-        const T s = uniform[i];
-        for (T& e : m.data) e = e * s;
+        scale_columns(m, uniform[i], uniform[i], uniform[i]);
     } else if constexpr (S == palette_scale::per_axis) {
-        const T s[3] = {axes[i].x, axes[i].y, axes[i].z};
-        for (std::size_t c = 0; c < 3; ++c)
-            for (std::size_t r = 0; r < 3; ++r) m.data[3 * c + r] = m.data[3 * c + r] * s[c];
+        scale_columns(m, axes[i].x, axes[i].y, axes[i].z);
     } else {
         (void)m, (void)uniform, (void)axes, (void)i;
     }
@@ -453,40 +529,177 @@ inline void write_palette(Out* out, std::size_t i, const mat3<T>& m, const vec3<
     }
 }
 
-// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags.
-template <palette_scale S, palette_layout L, class T, class Out>
+// The chunk of a palette kernel in the structure-of-arrays layout: e[k][i] is entry k of element i's
+// 3x3 part (column-major, scaled), e[9 + c][i] its translation's component c.
+template <class T>
+struct palette_block {
+    alignas(64) T e[12][anim_chunk];
+};
+
+// Element i of a block written out as write_palette does, one T at a time (the portable form).
+template <palette_layout L, class T, class Out>
+HAMILTON_DETAIL_INLINE void write_palette_plain(const palette_block<T>& b, Out* out, std::size_t m) noexcept {
+    for (std::size_t i = 0; i < m; ++i) {
+        mat3<T> r;
+        for (std::size_t k = 0; k < 9; ++k) r.data[k] = b.e[k][i];
+        write_palette<L>(out, i, r, vec3<T>{b.e[9][i], b.e[10][i], b.e[11][i]});
+    }
+}
+
+#if defined(__SSE2__) || defined(_M_X64)
+// The write-out as 4x4 (float) or 2x2 (double) transposes of the block, so every store is a whole
+// 16-byte row or column; Stream: non-temporal stores (out 16-byte aligned), for outputs far larger
+// than the caches, where an ordinary store first reads the line it overwrites.
+template <bool Stream>
+inline void store_block(float* p, __m128 v) noexcept {
+    if constexpr (Stream) _mm_stream_ps(p, v);
+    else _mm_storeu_ps(p, v);
+}
+template <bool Stream>
+inline void store_block(double* p, __m128d v) noexcept {
+    if constexpr (Stream) _mm_stream_pd(p, v);
+    else _mm_storeu_pd(p, v);
+}
+// Four vectors of four elements each into the four elements' 4-vectors: d + j * stride gets
+// (a[j], b[j], c[j], e[j]).
+template <bool Stream>
+inline void transpose_store(__m128 a, __m128 b, __m128 c, __m128 e, float* d, std::size_t stride) noexcept {
+    const __m128 t0 = _mm_unpacklo_ps(a, b), t1 = _mm_unpacklo_ps(c, e);
+    const __m128 t2 = _mm_unpackhi_ps(a, b), t3 = _mm_unpackhi_ps(c, e);
+    store_block<Stream>(d, _mm_movelh_ps(t0, t1));
+    store_block<Stream>(d + stride, _mm_movehl_ps(t1, t0));
+    store_block<Stream>(d + 2 * stride, _mm_movelh_ps(t2, t3));
+    store_block<Stream>(d + 3 * stride, _mm_movehl_ps(t3, t2));
+}
+// Two elements: d + j * stride gets (a[j], b[j], c[j], e[j]) as two pairs.
+template <bool Stream>
+inline void transpose_store(__m128d a, __m128d b, __m128d c, __m128d e, double* d, std::size_t stride) noexcept {
+    store_block<Stream>(d, _mm_unpacklo_pd(a, b));
+    store_block<Stream>(d + 2, _mm_unpacklo_pd(c, e));
+    store_block<Stream>(d + stride, _mm_unpackhi_pd(a, b));
+    store_block<Stream>(d + stride + 2, _mm_unpackhi_pd(c, e));
+}
+inline __m128 load_block(const float* p) noexcept { return _mm_load_ps(p); }
+inline __m128d load_block(const double* p) noexcept { return _mm_load_pd(p); }
+inline __m128 splat_block(float v) noexcept { return _mm_set1_ps(v); }
+inline __m128d splat_block(double v) noexcept { return _mm_set1_pd(v); }
+
+template <palette_layout L, bool Stream, class T>
+HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out, std::size_t m) noexcept {
+    constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
+    const auto zero = splat_block(T(0)), one = splat_block(T(1));
+    for (std::size_t i = 0; i < m; i += w) {
+        const auto ld = [&](std::size_t k) { return load_block(b.e[k] + i); };
+        if constexpr (L == palette_layout::mat4_columns) {
+            T* d = out + 16 * i;
+            transpose_store<Stream>(ld(0), ld(1), ld(2), zero, d, 16);
+            transpose_store<Stream>(ld(3), ld(4), ld(5), zero, d + 4, 16);
+            transpose_store<Stream>(ld(6), ld(7), ld(8), zero, d + 8, 16);
+            transpose_store<Stream>(ld(9), ld(10), ld(11), one, d + 12, 16);
+        } else {
+            T* d = out + 12 * i;
+            transpose_store<Stream>(ld(0), ld(3), ld(6), ld(9), d, 12);
+            transpose_store<Stream>(ld(1), ld(4), ld(7), ld(10), d + 4, 12);
+            transpose_store<Stream>(ld(2), ld(5), ld(8), ld(11), d + 8, 12);
+        }
+    }
+}
+#endif
+
+// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
+// passes over the chunk: the inputs split into component arrays, to_mat3's fast path on those (a
+// unit-stride loop every compiler vectorizes), and the write-out. One loop doing all three makes
+// the compilers gather and scatter 16 strided streams (clang -O3 -march=native: 64 vscatterqps a
+// chunk, 5x slower than this).
+template <palette_scale S, palette_layout L, bool Stream, class T, class Out>
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_kernel(
     const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT t,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
     Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
-    unsigned bad = 0;
-    for (std::size_t i = 0; i < (m & ~std::size_t(15)); ++i) {
-        const quat<T> e = load(q, i);
-        const T n = length_squared(e);  // to_mat3's fast path
-        bad |= static_cast<unsigned>(!is_near_unit(n));
-        mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
-        scale_columns<S>(r, uniform, axes, i);
-        write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
+    const std::size_t bulk = m & ~std::size_t(15);
+#if !defined(__AVX__)
+    // double in 16-byte vectors: the three passes cost more than the arithmetic they let the compiler
+    // vectorize (measured, g++ -O2: 5.1 ns against 4.1 ns a matrix); one pass, element by element.
+    if constexpr (std::is_same_v<T, double>) {
+        unsigned bad = 0;
+        for (std::size_t i = 0; i < bulk; ++i) {
+            const quat<T> e = load(q, i);
+            const T n = length_squared(e);
+            bad |= static_cast<unsigned>(!is_near_unit(n));
+            mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
+            scale_columns<S>(r, uniform, axes, i);
+            write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
+        }
+        return bad;
     }
-    return bad;
+#endif
+    alignas(64) T qx[anim_chunk], qy[anim_chunk], qz[anim_chunk], qw[anim_chunk];
+    palette_block<T> b;
+    for (std::size_t i = 0; i < bulk; ++i) qx[i] = q[i].x, qy[i] = q[i].y, qz[i] = q[i].z, qw[i] = q[i].w;
+    for (std::size_t i = 0; i < bulk; ++i) b.e[9][i] = t[i].x, b.e[10][i] = t[i].y, b.e[11][i] = t[i].z;
+    // The per-axis scales split the same way (a loop of strided loads of its own, so that the
+    // arithmetic below stays unit-stride); they go through the rotation's entries' arrays first.
+    alignas(64) T sx[anim_chunk], sy[anim_chunk], sz[anim_chunk];
+    if constexpr (S == palette_scale::per_axis)
+        for (std::size_t i = 0; i < bulk; ++i) sx[i] = axes[i].x, sy[i] = axes[i].y, sz[i] = axes[i].z;
+    alignas(64) T f[anim_chunk];
+    for (std::size_t i = 0; i < bulk; ++i) {
+        const quat<T> e{qx[i], qy[i], qz[i], qw[i]};
+        const T n = length_squared(e);  // to_mat3's fast path
+        f[i] = not_near_unit_flag(n);
+        mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
+        if constexpr (S == palette_scale::uniform) scale_columns(r, uniform[i], uniform[i], uniform[i]);
+        if constexpr (S == palette_scale::per_axis) scale_columns(r, sx[i], sy[i], sz[i]);
+        // Spelled out: g++ -O2 does not unroll a loop over k before vectorizing the loop over i.
+        b.e[0][i] = r.data[0], b.e[1][i] = r.data[1], b.e[2][i] = r.data[2];
+        b.e[3][i] = r.data[3], b.e[4][i] = r.data[4], b.e[5][i] = r.data[5];
+        b.e[6][i] = r.data[6], b.e[7][i] = r.data[7], b.e[8][i] = r.data[8];
+    }
+#if defined(__SSE2__) || defined(_M_X64)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        T* d;
+        if constexpr (L == palette_layout::mat4_columns) d = out->data;
+        else d = out;
+        write_palette_sse<L, Stream>(b, d, bulk);
+    } else {
+        write_palette_plain<L>(b, out, bulk);
+    }
+#else
+    write_palette_plain<L>(b, out, bulk);
+#endif
+    return any_flag(f, bulk);
 }
+
+// Outputs of more bytes than this are written with non-temporal stores (where the target has them).
+inline constexpr std::size_t palette_stream_bytes = std::size_t(8) << 20;
 
 template <palette_scale S, palette_layout L, class T, class Out>
 void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>* axes, Out* out,
              std::size_t n) noexcept {
+    bool stream = false;
+#if defined(__SSE2__) || defined(_M_X64)
+    constexpr std::size_t out_size = L == palette_layout::mat4_columns ? sizeof(Out) : 12 * sizeof(T);
+    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > palette_stream_bytes &&
+             reinterpret_cast<std::uintptr_t>(static_cast<const void*>(out)) % 16 == 0;
+#endif
     for (std::size_t i = 0; i < n; i += anim_chunk) {
         const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
         const T* u = S == palette_scale::uniform ? uniform + i : nullptr;
         const vec3<T>* ax = S == palette_scale::per_axis ? axes + i : nullptr;
         Out* o = L == palette_layout::mat4_columns ? out + i : out + 12 * i;
         std::size_t done = 0;
-        if (palette_kernel<S, L>(q + i, t + i, u, ax, o, m) == 0) done = m & ~std::size_t(15);
+        const unsigned bad = stream ? palette_kernel<S, L, true>(q + i, t + i, u, ax, o, m)
+                                    : palette_kernel<S, L, false>(q + i, t + i, u, ax, o, m);
+        if (bad == 0) done = m & ~std::size_t(15);
         for (std::size_t j = done; j < m; ++j) {
             mat3<T> r = to_mat3(q[i + j]);
             scale_columns<S>(r, u, ax, j);
             write_palette<L>(o, j, r, t[i + j]);
         }
     }
+#if defined(__SSE2__) || defined(_M_X64)
+    if (stream) _mm_sfence();  // the non-temporal stores ordered before what follows
+#endif
 }
 
 // slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
