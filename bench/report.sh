@@ -22,13 +22,15 @@ for b in "${present[@]}"; do
   fl=$(sed -n 's/^flags: *//p' "$s"); dt=$(sed -n 's/^date: *//p' "$s")
   echo "- \`$b\`: $cc, \`$fl\`, $cpu, $dt"
 done
-echo
-echo "Each cell: GLM time / hamilton time (above 1 = hamilton faster) at N = 1 Ki and 64 Ki, and for a"
-echo "batch kernel at 4 Mi its time against a memcpy of the same bytes (\"cp\", goal <= 1.2). A ratio in"
-echo "**bold** misses its goal (scalar operations: >= 1 at 1 Ki and 64 Ki; batch kernels at 1 Ki float:"
-echo ">= 3 at -O2 and >= 2 at -O3 -march=native; pairs SoA: >= 3 and >= 1.8)."
 
 cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
+  $7 == "points" && $3 != "glm q*v loop" {
+    pk = $2 SUBSEP $3 SUBSEP $1
+    if ($4 < 65536) p1[pk] = $6 + 0
+    else if ($4 == 65536) p64[pk] = $6 + 0
+    else pcp[pk] = $6 + 0
+    if (!(($2 SUBSEP $3) in pseen)) { pseen[$2 SUBSEP $3] = 1; pm[$2, ++npm[$2]] = $3 }
+  }
   $7 == "ops" {
     key = $2 SUBSEP $3 SUBSEP $1
     if ($4 < 65536) { r1[key] = $6 + 0; g1[key] = $9 }
@@ -43,6 +45,33 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
   }
   END {
     nb = split(order, b, " ")
+    printf "\nRotating points: the speed-up over GLM'"'"'s q * v loop in the same binary at N = 1 Ki · 64 Ki · 4 Mi.\n"
+    for (t = 1; t <= 2; t++) {
+      type = t == 1 ? "float" : "double"
+      if (!npm[type]) continue
+      printf "\n| %s |", type
+      for (i = 1; i <= nb; i++) printf " %s |", b[i]
+      printf "\n|---|"
+      for (i = 1; i <= nb; i++) printf "---|"
+      printf "\n"
+      for (o = 1; o <= npm[type]; o++) {
+        m = pm[type, o]
+        printf "| %s |", m
+        for (i = 1; i <= nb; i++) {
+          k = type SUBSEP m SUBSEP b[i]
+          c = (k in p1) ? sprintf("%.2f", p1[k]) : "-"
+          if (k in p64) c = c sprintf(" · %.2f", p64[k])
+          if (k in pcp) c = c sprintf(" · %.2f", pcp[k])
+          printf " %s |", c
+        }
+        printf "\n"
+      }
+    }
+    printf "\nOther operations and the batch kernels against the plain GLM loop of the same work. Each cell:\n"
+    printf "GLM time / hamilton time (above 1 = hamilton faster) at N = 1 Ki and 64 Ki, and for a batch\n"
+    printf "kernel at 4 Mi its time against a memcpy of the same bytes (\"cp\", goal <= 1.2). A ratio in\n"
+    printf "**bold** misses its goal (scalar operations: >= 1 at 1 Ki and 64 Ki; batch kernels at 1 Ki float:\n"
+    printf ">= 3 at -O2 and >= 2 at -O3 -march=native; pairs SoA: >= 3 and >= 1.8).\n"
     for (t = 1; t <= 2; t++) {
       type = t == 1 ? "float" : "double"
       if (!nops[type]) continue
