@@ -132,7 +132,7 @@ endif()
 # The operations table of the whole run as Markdown, every build side by side (report.md).
 add_custom_target(run_bench_report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report.sh ${CMAKE_CURRENT_BINARY_DIR} > ${CMAKE_CURRENT_BINARY_DIR}/report.md
-  COMMAND ${CMAKE_COMMAND} -E echo "the run's table, every build side by side: ${CMAKE_CURRENT_BINARY_DIR}/report.md"
+  COMMAND ${CMAKE_COMMAND} -E echo "the table of the run, every build side by side: ${CMAKE_CURRENT_BINARY_DIR}/report.md"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} USES_TERMINAL)
 add_dependencies(run_bench_report ${_runs})
 add_dependencies(run run_bench_report)
