@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Compiled, never run: every public header after function-like min and max macros, as <windows.h>
-// defines them unless NOMINMAX is set. On Windows (MinGW) the real <windows.h> comes first; elsewhere
+// defines them unless NOMINMAX is set (and after its empty near and far, and the like). On Windows (MinGW) the real <windows.h> comes first; elsewhere
 // the same two macros are defined by hand, after the standard headers, as a game's precompiled
 // header would have them. A header that writes std::numeric_limits<T>::max() instead of
 // (std::numeric_limits<T>::max)() fails to compile here.
@@ -42,6 +42,17 @@
 #endif
 #ifndef max
 #define max(a, b) (((a) > (b)) ? (a) : (b))
+#endif
+#if !defined(_WIN32)
+// And the object-like macros of <windows.h> (minwindef.h, rpcndr.h, the SAL-era annotations) that
+// take ordinary words: a local variable named `near` compiled on Linux and failed under MinGW.
+#define near
+#define far
+#define small char
+#define interface struct
+#define IN
+#define OUT
+#define OPTIONAL
 #endif
 
 #include <hamilton/hamilton.hpp>

@@ -203,10 +203,11 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd(const mat3<T>& m) noexcept {
 // for drift, as documented. NaN gives false.
 template <class T>
 HAMILTON_DETAIL_INLINE bool rotation_to_rounding(const mat3<T>& m) noexcept {
-    const auto near = [](const vec3<T>& c) {
+    // Not named `near`: <windows.h> defines near and far as empty macros.
+    const auto unit_column = [](const vec3<T>& c) {
         return static_cast<unsigned>(std::fabs(length_squared(c) - T(1)) <= near_unit<T>);
     };
-    return static_cast<bool>(near(m.column(0)) & near(m.column(1)) & near(m.column(2)) &
+    return static_cast<bool>(unit_column(m.column(0)) & unit_column(m.column(1)) & unit_column(m.column(2)) &
                              static_cast<unsigned>(greater(determinant(m), T(0))));
 }
 
