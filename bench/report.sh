@@ -38,6 +38,13 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
     else if ($4 > 65536) { cp[key] = $10 + 0; gcp[key] = $9 }
     if (!(($2 SUBSEP $3) in seen)) { seen[$2 SUBSEP $3] = 1; ops[$2, ++nops[$2]] = $3 }
   }
+  function head(type, b, nb,    i) {
+    printf "\n| %s |", type
+    for (i = 1; i <= nb; i++) printf " %s |", b[i]
+    printf "\n|---|"
+    for (i = 1; i <= nb; i++) printf "---|"
+    printf "\n"
+  }
   function cell(v, goal, suffix) {
     s = sprintf("%.2f%s", v, suffix)
     if (goal == "missed") { s = "**" s "**"; missed++ } else if (goal == "met") met++
@@ -49,11 +56,7 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
     for (t = 1; t <= 2; t++) {
       type = t == 1 ? "float" : "double"
       if (!npm[type]) continue
-      printf "\n| %s |", type
-      for (i = 1; i <= nb; i++) printf " %s |", b[i]
-      printf "\n|---|"
-      for (i = 1; i <= nb; i++) printf "---|"
-      printf "\n"
+      head(type, b, nb)
       for (o = 1; o <= npm[type]; o++) {
         m = pm[type, o]
         printf "| %s |", m
@@ -75,11 +78,7 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
     for (t = 1; t <= 2; t++) {
       type = t == 1 ? "float" : "double"
       if (!nops[type]) continue
-      printf "\n| %s |", type
-      for (i = 1; i <= nb; i++) printf " %s |", b[i]
-      printf "\n|---|"
-      for (i = 1; i <= nb; i++) printf "---|"
-      printf "\n"
+      head(type, b, nb)
       for (o = 1; o <= nops[type]; o++) {
         op = ops[type, o]
         printf "| %s |", op

@@ -439,6 +439,7 @@ TEMPLATE_TEST_CASE("length, normalize, inverse at the extremes: max finite and d
     CHECK_THAT(length(Q{max / 2, max / 2, max / 2, max / 2}), is_exactly(max));
     // √2 max is not finite: overflow is the right answer (+inf read from the bits: fast math folds == inf).
     CHECK(hamilton::test::is_inf(length(Q{max, max, 0, 0})));
+    CHECK(length(Q{max, max, 0, 0}) > 0);
     CHECK_THAT((normalize(Q{max, max, max, max})), is_exactly(Q{T(0.5), T(0.5), T(0.5), T(0.5)}));
     CHECK_THAT((normalize(Q{0, 0, -max, 0})), is_exactly(Q{0, 0, -1, 0}));
     // 1/max is below the smallest normal: one rounding into the denormals.
@@ -544,8 +545,10 @@ TEMPLATE_TEST_CASE("infinite components: length +inf, normalize to their directi
     using T = TestType;
     using Q = quat<T>;
     const T inf = inf_v<T>;
-    CHECK(hamilton::test::is_inf(length(Q{inf, 1, 0, 0})));  // length >= 0: +inf
+    CHECK(hamilton::test::is_inf(length(Q{inf, 1, 0, 0})));  // +inf: infinite and positive
+    CHECK(length(Q{inf, 1, 0, 0}) > 0);
     CHECK(hamilton::test::is_inf(length(Q{0, 0, 0, -inf})));
+    CHECK(length(Q{0, 0, 0, -inf}) > 0);
     CHECK_THAT((normalize(Q{inf, 1, 0, 0})), is_exactly(Q{1, 0, 0, 0}));
     CHECK_THAT((normalize(Q{0, 0, -inf, 5})), is_exactly(Q{0, 0, -1, 0}));
     const Q two_inf = normalize(Q{inf, -inf, 0, 1});
