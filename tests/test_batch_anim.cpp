@@ -171,6 +171,8 @@ TEMPLATE_TEST_CASE("batch nlerp and slerp equal nlerp(a[i], b[i], t) and slerp(a
             }
         std::vector<T> ts(n + 1);
         for (auto& t : ts) t = uniform<T>(g, T(-0.25), T(1.25));
+        // And now and then a weight outside [-1, 2], which float slerp takes through <cmath>.
+        for (std::size_t i = 40; i < ts.size(); i += 211) ts[i] = i % 2 ? T(2.5) : T(-1.5);
         const T t = T(0.3);
         soa<T> bs(b);
         const quat_arrays<const T> bv{bs.x.data() + 1, bs.y.data() + 1, bs.z.data() + 1, bs.w.data() + 1};

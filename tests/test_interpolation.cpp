@@ -116,7 +116,10 @@ TEMPLATE_TEST_CASE("slerp matches the long double reference at every angle, a â‰
             CHECK(is_unit(r, ulps::arithmetic));
         }
         // Extrapolation follows the same arc.
-        for (T t : {T(-0.5), T(1.5), T(2)}) CHECK(error_ulps(slerp(a, b, t), ref_slerp(a, b, t, true)) <= ulps::division);
+        // Extrapolation follows the same arc: float's polynomials up to |s| = 1 (t = -1 and t = 2),
+        // <cmath> beyond.
+        for (T t : {T(-0.5), T(1.5), T(-1), T(2), T(-1.25), T(2.25)})
+            CHECK(error_ulps(slerp(a, b, t), ref_slerp(a, b, t, true)) <= ulps::division);
     }
     WARN("slerp: worst error " << worst << " ulps, worst |length - 1| " << worst_unit << " ulps");
 }
@@ -461,6 +464,35 @@ TEMPLATE_TEST_CASE("slerp's two angle formulas meet at 45 degrees: asin(|e|) bel
             }
         }
     }
+}
+
+TEST_CASE("float slerp's polynomials match asin, sin and cos to their stated errors over their domains",
+          "[interpolation][slerp]") {
+    // The bounds their comments state (a fiftieth of a float ulp and less), against long double's
+    // functions, on a dense grid and at the ends; and each polynomial is this close only on its
+    // domain (just outside, the error grows: the fit is what makes it small).
+    double asin_err = 0, sin_err = 0, cos_err = 0;
+    for (int i = 0; i <= 200000; ++i) {
+        const double x = 0.75 * i / 200000;
+        const L want = std::asin(static_cast<L>(x));
+        if (x > 0) asin_err = std::max(asin_err, (double)(std::fabs(detail::asin_poly(x, x * x) - want) / want));
+        const double h = -1.6 + 3.2 * i / 200000;
+        double s, c;
+        detail::sin_cos_poly(h, s, c);
+        sin_err = std::max(sin_err, (double)std::fabs(s - std::sin(static_cast<L>(h))));
+        cos_err = std::max(cos_err, (double)std::fabs(c - std::cos(static_cast<L>(h))));
+    }
+    WARN("asin_poly: relative error " << asin_err << "; sin_cos_poly: " << sin_err << ", " << cos_err);
+    CHECK(asin_err < 1.3e-9);
+    CHECK(sin_err < 1.4e-10);
+    CHECK(cos_err < 1.2e-9);
+    CHECK(detail::asin_poly(0.0, 0.0) == 0.0);
+    double s0, c0;
+    detail::sin_cos_poly(0.0, s0, c0);
+    CHECK((s0 == 0.0 && c0 == 1.0));
+    double s2, c2;
+    detail::sin_cos_poly(2.2, s2, c2);
+    CHECK(std::fabs(c2 - std::cos(2.2L)) > 1.2e-9);
 }
 
 TEMPLATE_TEST_CASE("slerp and nlerp flip b only for dot(a, b) < 0: a zero dot, also -0, keeps b",

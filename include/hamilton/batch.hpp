@@ -175,9 +175,14 @@ void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondedu
     detail::run_quat_op<detail::quat_op::nlerp, 1>(detail::soa_arrays<T>{a, b, out}, t, n);
 }
 
-/// Pose blending at constant angular speed: out[i] = slerp(a[i], b[i], t) for i < n.
+/// Pose blending at constant angular speed: out[i] = slerp(a[i], b[i], t) for i < n, the same bits
+/// (float: vectorized, the angle and its sine and cosine from slerp's polynomials; a chunk with an
+/// element off the common path, NaN, a = b, an extreme component or t outside [-1, 2], goes element
+/// by element; double and long double: element by element, <cmath> per element). unit a[i], b[i]
+/// asserted.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, quat<T>* out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::all_unit<T>(a, n) && detail::all_unit<T>(b, n));
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
     detail::slerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::one_weight<T>{t},
                             detail::aos_out<T>{out}, n);
@@ -187,6 +192,7 @@ void slerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, qua
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, const detail::anim_nondeduced<T>* t, quat<T>* out,
            std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::all_unit<T>(a, n) && detail::all_unit<T>(b, n));
     HAMILTON_ASSERT(detail::aos_in_place_or_disjoint(out, a, n) && detail::aos_in_place_or_disjoint(out, b, n));
     HAMILTON_ASSERT(!detail::ranges_overlap(out, n, t, n));
     detail::slerp_kernel<T>(detail::aos_in<T>{a}, detail::aos_in<T>{b}, detail::weights<T>{t},
@@ -197,6 +203,7 @@ void slerp(const quat<T>* a, const quat<T>* b, const detail::anim_nondeduced<T>*
 template <class T>
 void slerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
            detail::anim_nondeduced<T> t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::all_unit<T>(a, n) && detail::all_unit<T>(b, n));
     HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
     detail::slerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::one_weight<T>{t},
@@ -207,6 +214,7 @@ void slerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondedu
 template <class T>
 void slerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondeduced<quat_arrays<const T>> b,
            const detail::anim_nondeduced<T>* t, quat_arrays<T> out, std::size_t n) noexcept {
+    HAMILTON_ASSERT(detail::all_unit<T>(a, n) && detail::all_unit<T>(b, n));
     HAMILTON_ASSERT(detail::soa_distinct(a, n) && detail::soa_distinct(b, n) && detail::soa_distinct<T>(out, n));
     HAMILTON_ASSERT(detail::soa_in_place_or_disjoint<T>(out, a, n) && detail::soa_in_place_or_disjoint<T>(out, b, n));
     detail::slerp_kernel<T>(detail::soa_in<T>{a}, detail::soa_in<T>{b}, detail::weights<T>{t},

@@ -702,12 +702,80 @@ void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>
 #endif
 }
 
-// slerp() element by element: its arc angle, sine and cosine are calls into <cmath>, which no
-// compiler vectorizes without -ffast-math (whose vector versions would change the results).
+// slerp's fast path for float over one chunk, in three passes over arrays (unit-stride loops the
+// compilers vectorize, float and double lanes alike): the arc's start p, the orthogonal part e and
+// |e|², then the square roots, then the angle and the point. The same expressions as slerp() (its
+// flip, the evaluation from the nearer end, arc_point_near with polynomial_arc), so the same bits.
+// Flags an element that slerp() sends elsewhere: NaN (which makes |e|² or s NaN), |e|² out of
+// squares_in_range (p = q, or an extreme component), |s| > 1 (t outside [-1, 2]).
+struct slerp_block {
+    alignas(64) float ax[anim_chunk], ay[anim_chunk], az[anim_chunk], aw[anim_chunk];
+    alignas(64) float bx[anim_chunk], by[anim_chunk], bz[anim_chunk], bw[anim_chunk], t[anim_chunk];
+};
+HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned slerp_chunk(
+    const slerp_block& HAMILTON_DETAIL_ANIM_RESTRICT in, slerp_block& HAMILTON_DETAIL_ANIM_RESTRICT out,
+    std::size_t m) noexcept {
+    alignas(64) float px[anim_chunk], py[anim_chunk], pz[anim_chunk], pw[anim_chunk];
+    alignas(64) float ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk];
+    alignas(64) float n[anim_chunk], root[anim_chunk], cs[anim_chunk], ss[anim_chunk], f[anim_chunk];
+    for (std::size_t i = 0; i < m; ++i) {
+        const quat<float> a{in.ax[i], in.ay[i], in.az[i], in.aw[i]}, b0{in.bx[i], in.by[i], in.bz[i], in.bw[i]};
+        const float c0 = dot(a, b0);
+        const float sign = flip_sign(c0);
+        const quat<float> b = b0 * sign;
+        const float c = c0 * sign, t = in.t[i];
+        const bool from_b = t > 0.5f;
+        const quat<float> p{from_b ? b.x : a.x, from_b ? b.y : a.y, from_b ? b.z : a.z, from_b ? b.w : a.w};
+        const quat<float> q{from_b ? a.x : b.x, from_b ? a.y : b.y, from_b ? a.z : b.z, from_b ? a.w : b.w};
+        const float s = select_bits(from_b, 1.0f - t, t);
+        const quat<float> d = q - p;
+        const quat<float> e = d - dot(p, d) * p;
+        const float nn = length_squared(e);
+        const float abs_s = std::fabs(s);
+        f[i] = out_of_range_flag(nn) + (abs_s <= sin_cos_poly_s_max ? 0.0f : 1.0f);
+        px[i] = p.x, py[i] = p.y, pz[i] = p.z, pw[i] = p.w;
+        ex[i] = e.x, ey[i] = e.y, ez[i] = e.z, ew[i] = e.w;
+        n[i] = nn, root[i] = nn, cs[i] = c, ss[i] = s;
+    }
+    if (any_flag(f, m)) return 1;
+    sqrt_chunk(root, m);
+    for (std::size_t i = 0; i < m; ++i) {
+        const float sin_omega = root[i];
+        float cos_h, k;
+        arc_weights_poly(arc_angle_select(n[i], cs[i], sin_omega), ss[i], sin_omega, cos_h, k);
+        const quat<float> r = cos_h * quat<float>{px[i], py[i], pz[i], pw[i]} + k * quat<float>{ex[i], ey[i], ez[i], ew[i]};
+        out.ax[i] = r.x, out.ay[i] = r.y, out.az[i] = r.z, out.aw[i] = r.w;
+    }
+    return 0;
+}
+
+// slerp() element by element where its arc angle, sine and cosine are calls into <cmath> (double,
+// long double: no compiler vectorizes those without -ffast-math, whose vector versions would change
+// the results); float by chunks through slerp_chunk, copied in first (so in place is safe).
 template <class T, class A, class B, class W, class Out>
 HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
                                                 std::size_t n) noexcept {
-    for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
+    if constexpr (polynomial_arc<T>) {
+        slerp_block in, res;
+        for (std::size_t i = 0; i < n; i += anim_chunk) {
+            const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+            const std::size_t bulk = m & ~std::size_t(15);
+            std::size_t done = 0;
+            for (std::size_t j = 0; j < bulk; ++j) {
+                const quat<T> qa = a(i + j), qb = b(i + j);
+                in.ax[j] = qa.x, in.ay[j] = qa.y, in.az[j] = qa.z, in.aw[j] = qa.w;
+                in.bx[j] = qb.x, in.by[j] = qb.y, in.bz[j] = qb.z, in.bw[j] = qb.w;
+                in.t[j] = t(i + j);
+            }
+            if (bulk != 0 && slerp_chunk(in, res, bulk) == 0) {
+                for (std::size_t j = 0; j < bulk; ++j) out(i + j, quat<T>{res.ax[j], res.ay[j], res.az[j], res.aw[j]});
+                done = bulk;
+            }
+            for (std::size_t j = done; j < m; ++j) out(i + j, slerp(a(i + j), b(i + j), t(i + j)));
+        }
+    } else {
+        for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
+    }
 }
 template <class T>
 struct aos_in {

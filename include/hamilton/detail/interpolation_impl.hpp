@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "fp.hpp"
@@ -66,12 +68,106 @@ HAMILTON_DETAIL_INLINE void sin_cos(T h, T& sin_h, T& cos_h) noexcept {
 #endif
 }
 
+// float slerp's arc angle, and the sine and cosine of s times it, in double from polynomials: no
+// call into <cmath> on the fast path, so slerp inlines whole and the batch kernel vectorizes the
+// very same expressions (slerp_kernel). Fitted by Chebyshev interpolation; the coefficients are the
+// nearest doubles. Their errors are below a fiftieth of a float ulp, so the float results round as
+// if the functions were exact (`accuracy --only slerp`: the same bounds, smaller errors).
+//
+// asin(x) for x in [0, 0.75] (arc_point_near's arguments are at most √½ for unit input):
+// x + x z P(z), z = x², P of degree 9; relative error below 1.3e-9 (float ulp: 6e-8).
+// z is x² as the caller has it (slerp: |e|² for x = |e|, c² rounded to float for x = c); a relative
+// error δ in z moves the result by less than δ/10 of it.
+inline double asin_poly(double x, double z) noexcept {
+    // Estrin's scheme: a dependency chain of five products where Horner's has ten (the scalar
+    // slerp waits for it; the batch kernel does not mind).
+    const double z2 = z * z, z4 = z2 * z2;
+    const double p01 = 0.0750003902924328 * z + 0.16666666556615375;
+    const double p23 = 0.030883762141065373 * z + 0.04462025626973641;
+    const double p45 = 0.052342805635302116 * z + 0.016792190006492853;
+    const double p67 = 0.29816849586388444 * z - 0.11610511078476471;
+    const double p89 = 0.20139984607254405 * z - 0.3417114565189149;
+    const double p03 = p23 * z2 + p01, p47 = p67 * z2 + p45;
+    const double p = (p89 * z4 + p47) * z4 + p03;
+    return x + x * z * p;
+}
+// sin h and cos h for |h| <= 1.6 (slerp's h = sΩ with |s| <= 1 and Ω <= π/2): h + h u S(u) and
+// 1 + u C(u), u = h², S and C of degree 4 (Estrin's scheme too); errors below 1.4e-10 and 1.2e-9
+// (absolute).
+inline constexpr float sin_cos_poly_s_max = 1;  // |s| for which |sΩ| <= 1.6
+inline void sin_cos_poly(double h, double& sin_h, double& cos_h) noexcept {
+    const double u = h * h, u2 = u * u;
+    const double s01 = 0.008333332679824697 * u - 0.16666666663321525;
+    const double s23 = 2.7534889966899014e-06 * u - 0.00019841065356598702;
+    const double c01 = 0.04166665821055951 * u - 0.4999999995671701;
+    const double c23 = 2.477254619924554e-05 * u - 0.0013888624241932563;
+    const double ps = (-2.404443376470433e-08 * u2 + s23) * u2 + s01;
+    const double pc = (-2.6251312391673946e-07 * u2 + c23) * u2 + c01;
+    sin_h = h + h * u * ps;
+    cos_h = 1 + u * pc;
+}
+// Where float slerp takes these polynomials: float is binary32 and double binary64.
+template <class T>
+inline constexpr bool polynomial_arc = std::is_same_v<T, float> && fp_format<float> == 1 && fp_format<double> == 2;
+
+// c ? x : y from the bits, which no compiler turns into a branch: with ?: g++ moves an operand's
+// computation into the selected arm, where an operation that could trap (1 - t, a conversion)
+// keeps the branch, and the batch kernel's loop scalar.
+inline float select_bits(bool c, float x, float y) noexcept {
+    std::uint32_t ux, uy;
+    std::memcpy(&ux, &x, sizeof ux);
+    std::memcpy(&uy, &y, sizeof uy);
+    const std::uint32_t mask = 0u - static_cast<std::uint32_t>(c), r = (ux & mask) | (uy & ~mask);
+    float f;
+    std::memcpy(&f, &r, sizeof f);
+    return f;
+}
+
+// Ω from |e|² = n, c and |e| = sin_omega (floats, n in squares_in_range): asin(|e|) where |e| < c
+// (Ω < 45°), else π/2 - asin(c), each argument clamped to 1 (non-unit input stays finite), with
+// x² given as n and c² (rounded to float) so that the polynomial need not wait for a square root.
+// Two spellings of the same arithmetic: arc_angle_branch for slerp() (a branch the predictor
+// learns, so that asin(c) need not wait for |e|²), arc_angle_select for the batch kernel (no branch
+// in its loop: float selects, and the second form as π/2 + (-1) asin(c) with selected
+// coefficients). 0 π/2 + 1 a and 1 π/2 + (-1) a are a and π/2 - a exactly: the same bits.
+HAMILTON_DETAIL_INLINE double arc_angle_branch(float n, float c, float sin_omega) noexcept {
+    if (n < c * c) return asin_poly(sin_omega < 1.0f ? sin_omega : 1.0f, n < 1.0f ? n : 1.0f);
+    const float x = c < 1.0f ? c : 1.0f;
+    return pi<double> / 2 - asin_poly(x, x * x);
+}
+HAMILTON_DETAIL_INLINE double arc_angle_select(float n, float c, float sin_omega) noexcept {
+    const float xe = sin_omega < 1.0f ? sin_omega : 1.0f, ze = n < 1.0f ? n : 1.0f;
+    const float xc = c < 1.0f ? c : 1.0f, zc = xc * xc;
+    const bool below = n < c * c;
+    const float x = select_bits(below, xe, xc), z = select_bits(below, ze, zc);
+    const float sign = select_bits(below, 1.0f, -1.0f), quarter = select_bits(below, 0.0f, 1.0f);
+    return static_cast<double>(quarter) * (pi<double> / 2) + static_cast<double>(sign) * asin_poly(x, z);
+}
+// The point's weights from Ω (double) and s, |s| <= 1: cos sΩ and sin sΩ / |e|, each rounded to
+// float once.
+HAMILTON_DETAIL_INLINE void arc_weights_poly(double omega, float s, float sin_omega, float& cos_h,
+                                             float& k) noexcept {
+    // The reciprocal, not a quotient: its division then overlaps the polynomials instead of
+    // following them (the double rounding it adds is 2^-29 of a float ulp).
+    const double inv = 1.0 / static_cast<double>(sin_omega);
+    double sin_hd, cos_hd;
+    sin_cos_poly(static_cast<double>(s) * omega, sin_hd, cos_hd);
+    cos_h = static_cast<float>(cos_hd);
+    k = static_cast<float>(sin_hd * inv);
+}
+// |s| > 1 (t outside [-1, 2]): the same weights from <cmath>'s double sine and cosine.
+inline void arc_weights_far(double omega, float s, float sin_omega, float& cos_h, float& k) noexcept {
+    const double h = static_cast<double>(s) * omega;
+    cos_h = static_cast<float>(std::cos(h));
+    k = static_cast<float>(std::sin(h) / static_cast<double>(sin_omega));
+}
+
 // arc_point for c >= 0 (Ω in [0, π/2]: every slerp, and slerp_no_flip's short way), inlined, with
 // one division. Ω = asin(|e|) where |e| < c (Ω < 45°) and acos(c) = π/2 - asin(c) above: each asin
 // argument is then at most √½, where asin is well conditioned (an error δ in |e| or c moves Ω by at
 // most √2 δ); atan2 costs three times as much. Measured by `accuracy --only slerp --samples 1000000`:
 // the same largest errors as atan2 for float and double. |e|² out of range (e = 0, p = q, or |e|
-// below about 2^-50 in float) takes the general form out of line.
+// below about 2^-50 in float) takes the general form out of line. float: the polynomials above.
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> arc_point_near(const quat<T>& p, const quat<T>& q, T c, T s) noexcept {
     const quat<T> d = q - p;
@@ -79,14 +175,22 @@ HAMILTON_DETAIL_INLINE quat<T> arc_point_near(const quat<T>& p, const quat<T>& q
     const T n = length_squared(e);
     if (!squares_in_range(n)) return arc_point_cold(p, d, c, s);
     const T sin_omega = std::sqrt(n);
-    // |e| < c, decided without waiting for the square root; a call in each arm, so the compilers
-    // branch rather than select (a select would put the square root before either asin).
-    // Both arguments are at most √½ for unit input; clamped to 1, non-unit input stays finite.
-    const T omega = n < c * c ? std::asin(sin_omega < T(1) ? sin_omega : T(1))
-                              : pi<T> / T(2) - std::asin(c < T(1) ? c : T(1));
-    T sin_h, cos_h;
-    sin_cos(s * omega, sin_h, cos_h);
-    return cos_h * p + (sin_h / sin_omega) * e;
+    if constexpr (polynomial_arc<T>) {
+        const double omega = arc_angle_branch(n, c, sin_omega);
+        T cos_h, k;
+        if (std::fabs(s) <= sin_cos_poly_s_max) arc_weights_poly(omega, s, sin_omega, cos_h, k);
+        else arc_weights_far(omega, s, sin_omega, cos_h, k);
+        return cos_h * p + k * e;
+    } else {
+        // |e| < c, decided without waiting for the square root; a call in each arm, so the compilers
+        // branch rather than select (a select would put the square root before either asin).
+        // Both arguments are at most √½ for unit input; clamped to 1, non-unit input stays finite.
+        const T omega = n < c * c ? std::asin(sin_omega < T(1) ? sin_omega : T(1))
+                                  : pi<T> / T(2) - std::asin(c < T(1) ? c : T(1));
+        T sin_h, cos_h;
+        sin_cos(s * omega, sin_h, cos_h);
+        return cos_h * p + (sin_h / sin_omega) * e;
+    }
 }
 
 // slerp_no_flip without its precondition check, given c = dot(a, b): the NaN answer, the evaluation
