@@ -178,7 +178,7 @@ void nlerp(detail::anim_nondeduced<quat_arrays<const T>> a, detail::anim_nondedu
 /// Pose blending at constant angular speed: out[i] = slerp(a[i], b[i], t) for i < n, the same bits
 /// (float: vectorized, the angle and its sine and cosine from slerp's polynomials; a chunk with an
 /// element off the common path, NaN, a = b, an extreme component or t outside [-1, 2], goes element
-/// by element; double and long double: element by element, <cmath> per element). unit a[i], b[i]
+/// by element; double and long double: element by element, the C library per element). unit a[i], b[i]
 /// asserted.
 template <class T>
 void slerp(const quat<T>* a, const quat<T>* b, detail::anim_nondeduced<T> t, quat<T>* out, std::size_t n) noexcept {

@@ -40,7 +40,7 @@ inline quat<T> slerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_a
 /// unit length, exact a at t = 0, accurate to a few ulps at every angle including a ≈ b and a ≈ -b
 /// (no acos of a cosine near 1, no division by a small sine). t outside [0, 1] extrapolates. NaN in,
 /// NaN out. float computes the angle, its sine and its cosine in double from polynomials (no call
-/// into <cmath> for t in [-1, 2]); double and long double call <cmath>'s asin and sincos.
+/// into the C library for t in [-1, 2]); double and long double call its asin and sincos.
 template <class T, class S, detail::if_arithmetic<S> = 0>
 HAMILTON_DETAIL_INLINE quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_b, S t) noexcept {
     const T c = dot(unit_a, unit_b);
