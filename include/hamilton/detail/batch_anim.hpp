@@ -713,17 +713,17 @@ struct slerp_block {
     alignas(64) float bx[anim_chunk], by[anim_chunk], bz[anim_chunk], bw[anim_chunk], t[anim_chunk];
 };
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned slerp_chunk(
-    const slerp_block& HAMILTON_DETAIL_ANIM_RESTRICT in, slerp_block& HAMILTON_DETAIL_ANIM_RESTRICT out,
+    const slerp_block* HAMILTON_DETAIL_ANIM_RESTRICT in, slerp_block* HAMILTON_DETAIL_ANIM_RESTRICT out,
     std::size_t m) noexcept {
     alignas(64) float px[anim_chunk], py[anim_chunk], pz[anim_chunk], pw[anim_chunk];
     alignas(64) float ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk];
     alignas(64) float n[anim_chunk], root[anim_chunk], cs[anim_chunk], ss[anim_chunk], f[anim_chunk];
     for (std::size_t i = 0; i < m; ++i) {
-        const quat<float> a{in.ax[i], in.ay[i], in.az[i], in.aw[i]}, b0{in.bx[i], in.by[i], in.bz[i], in.bw[i]};
+        const quat<float> a{in->ax[i], in->ay[i], in->az[i], in->aw[i]}, b0{in->bx[i], in->by[i], in->bz[i], in->bw[i]};
         const float c0 = dot(a, b0);
         const float sign = flip_sign(c0);
         const quat<float> b = b0 * sign;
-        const float c = c0 * sign, t = in.t[i];
+        const float c = c0 * sign, t = in->t[i];
         const bool from_b = t > 0.5f;
         const quat<float> p{from_b ? b.x : a.x, from_b ? b.y : a.y, from_b ? b.z : a.z, from_b ? b.w : a.w};
         const quat<float> q{from_b ? a.x : b.x, from_b ? a.y : b.y, from_b ? a.z : b.z, from_b ? a.w : b.w};
@@ -744,7 +744,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned sle
         float cos_h, k;
         arc_weights_poly(arc_angle_select(n[i], cs[i], sin_omega), ss[i], sin_omega, cos_h, k);
         const quat<float> r = cos_h * quat<float>{px[i], py[i], pz[i], pw[i]} + k * quat<float>{ex[i], ey[i], ez[i], ew[i]};
-        out.ax[i] = r.x, out.ay[i] = r.y, out.az[i] = r.z, out.aw[i] = r.w;
+        out->ax[i] = r.x, out->ay[i] = r.y, out->az[i] = r.z, out->aw[i] = r.w;
     }
     return 0;
 }
@@ -767,7 +767,7 @@ HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t,
                 in.bx[j] = qb.x, in.by[j] = qb.y, in.bz[j] = qb.z, in.bw[j] = qb.w;
                 in.t[j] = t(i + j);
             }
-            if (bulk != 0 && slerp_chunk(in, res, bulk) == 0) {
+            if (bulk != 0 && slerp_chunk(&in, &res, bulk) == 0) {
                 for (std::size_t j = 0; j < bulk; ++j) out(i + j, quat<T>{res.ax[j], res.ay[j], res.az[j], res.aw[j]});
                 done = bulk;
             }
