@@ -131,9 +131,10 @@ inline float select_bits(bool c, float x, float y) noexcept {
 // in its loop: float selects, and the second form as π/2 + (-1) asin(c) with selected
 // coefficients). 0 π/2 + 1 a and 1 π/2 + (-1) a are a and π/2 - a exactly: the same bits.
 HAMILTON_DETAIL_INLINE double arc_angle_branch(float n, float c, float sin_omega) noexcept {
-    if (n < c * c) return asin_poly(sin_omega < 1.0f ? sin_omega : 1.0f, n < 1.0f ? n : 1.0f);
+    if (n < c * c)
+        return asin_poly(static_cast<double>(sin_omega < 1.0f ? sin_omega : 1.0f), static_cast<double>(n < 1.0f ? n : 1.0f));
     const float x = c < 1.0f ? c : 1.0f;
-    return pi<double> / 2 - asin_poly(x, x * x);
+    return pi<double> / 2 - asin_poly(static_cast<double>(x), static_cast<double>(x * x));
 }
 HAMILTON_DETAIL_INLINE double arc_angle_select(float n, float c, float sin_omega) noexcept {
     const float xe = sin_omega < 1.0f ? sin_omega : 1.0f, ze = n < 1.0f ? n : 1.0f;
@@ -141,7 +142,7 @@ HAMILTON_DETAIL_INLINE double arc_angle_select(float n, float c, float sin_omega
     const bool below = n < c * c;
     const float x = select_bits(below, xe, xc), z = select_bits(below, ze, zc);
     const float sign = select_bits(below, 1.0f, -1.0f), quarter = select_bits(below, 0.0f, 1.0f);
-    return static_cast<double>(quarter) * (pi<double> / 2) + static_cast<double>(sign) * asin_poly(x, z);
+    return static_cast<double>(quarter) * (pi<double> / 2) + static_cast<double>(sign) * asin_poly(static_cast<double>(x), static_cast<double>(z));
 }
 // The point's weights from Ω (double) and s, |s| <= 1: cos sΩ and sin sΩ / |e|, each rounded to
 // float once.
