@@ -43,9 +43,10 @@ struct new_functions_take_scalar<
 TEST_CASE("scalar parameters of any arithmetic type are converted to T, not deduced", "[api]") {
     const quatf a{}, b = from_axis_angle(vec3f{0, 0, 1}, 1.0);  // double angle with a float axis
     const vec3f axis{0, 1, 0};
-    // Equal in IEEE builds. Under fast math g++ may fold sin(0.5f) at compile time in one call and
-    // compute it at run time in the other (which call depends on the inlining of the whole file), an
-    // ulp apart: is_exactly's named fast-math expectation.
+    // Equal in IEEE builds. Under g++ -ffast-math the two calls are inlined differently in this
+    // file, and one gave y = 0.47942552 = sin(0.5f) (1 - 2^-24): consistent with normalize's 1/sqrt
+    // as rsqrt and a Newton step leaving the unit axis an ulp short, which is_exactly's fast-math
+    // expectation names.
     CHECK_THAT(from_axis_angle(axis, 1), test::is_exactly(from_axis_angle(axis, 1.0f)));
     CHECK(slerp(a, b, 0.5) == slerp(a, b, 0.5f));
     CHECK(slerp_no_flip(a, b, 1) == slerp_no_flip(a, b, 1.0f));
