@@ -14,6 +14,8 @@
 
 #include <cstring>
 #include <limits>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 using namespace hamilton;
@@ -117,6 +119,35 @@ void check_unary_like(const std::vector<quat<T>>& a_buf, std::size_t n, Batch ba
     CHECK(ok);
 }
 
+template <class W>
+std::string weight_text(W w) {
+    if constexpr (std::is_pointer_v<W>) return (void)w, "a weight per element";
+    else return "t = " + std::to_string(w);
+}
+
+// Batch nlerp and slerp with the weight w (one T, or a const T* with a weight per element) against
+// nlerp(a[i], b[i], w) and slerp(a[i], b[i], w), in every layout check_unary_like covers.
+template <class T, class W>
+void check_blends(const std::vector<quat<T>>& a, const std::vector<quat<T>>& b, W w, std::size_t n) {
+    soa<T> bs(b);
+    const quat_arrays<const T> bv{bs.x.data() + 1, bs.y.data() + 1, bs.z.data() + 1, bs.w.data() + 1};
+    const auto weight = [&](std::size_t i) -> T {
+        if constexpr (std::is_pointer_v<W>) return w[i];
+        else return (void)i, w;
+    };
+    INFO(weight_text(w));
+    INFO("nlerp");
+    check_unary_like<T>(
+        a, n, [&](const quat<T>* in, quat<T>* out) { nlerp(in, b.data() + 1, w, out, n); },
+        [&](quat_arrays<T> in, quat_arrays<T> out) { nlerp(in, bv, w, out, n); },
+        [&](std::size_t i) { return nlerp(a[i + 1], b[i + 1], weight(i)); });
+    INFO("slerp");
+    check_unary_like<T>(
+        a, n, [&](const quat<T>* in, quat<T>* out) { slerp(in, b.data() + 1, w, out, n); },
+        [&](quat_arrays<T> in, quat_arrays<T> out) { slerp(in, bv, w, out, n); },
+        [&](std::size_t i) { return slerp(a[i + 1], b[i + 1], weight(i)); });
+}
+
 }  // namespace
 
 TEMPLATE_TEST_CASE("batch normalize equals normalize(q[i]) bitwise, degenerate elements included", "[batch]",
@@ -173,30 +204,27 @@ TEMPLATE_TEST_CASE("batch nlerp and slerp equal nlerp(a[i], b[i], t) and slerp(a
         for (auto& t : ts) t = uniform<T>(g, T(-0.25), T(1.25));
         // And now and then a weight outside [-1, 2], which float slerp takes through <cmath>.
         for (std::size_t i = 40; i < ts.size(); i += 211) ts[i] = i % 2 ? T(2.5) : T(-1.5);
-        const T t = T(0.3);
-        soa<T> bs(b);
-        const quat_arrays<const T> bv{bs.x.data() + 1, bs.y.data() + 1, bs.z.data() + 1, bs.w.data() + 1};
-        const T* tv = ts.data() + 1;
-        INFO("nlerp, one weight");
-        check_unary_like<T>(
-            a, n, [&](const quat<T>* in, quat<T>* out) { nlerp(in, b.data() + 1, t, out, n); },
-            [&](quat_arrays<T> in, quat_arrays<T> out) { nlerp(in, bv, t, out, n); },
-            [&](std::size_t i) { return nlerp(a[i + 1], b[i + 1], t); });
-        INFO("nlerp, a weight per element");
-        check_unary_like<T>(
-            a, n, [&](const quat<T>* in, quat<T>* out) { nlerp(in, b.data() + 1, tv, out, n); },
-            [&](quat_arrays<T> in, quat_arrays<T> out) { nlerp(in, bv, tv, out, n); },
-            [&](std::size_t i) { return nlerp(a[i + 1], b[i + 1], ts[i + 1]); });
-        INFO("slerp, one weight");
-        check_unary_like<T>(
-            a, n, [&](const quat<T>* in, quat<T>* out) { slerp(in, b.data() + 1, t, out, n); },
-            [&](quat_arrays<T> in, quat_arrays<T> out) { slerp(in, bv, t, out, n); },
-            [&](std::size_t i) { return slerp(a[i + 1], b[i + 1], t); });
-        INFO("slerp, a weight per element");
-        check_unary_like<T>(
-            a, n, [&](const quat<T>* in, quat<T>* out) { slerp(in, b.data() + 1, tv, out, n); },
-            [&](quat_arrays<T> in, quat_arrays<T> out) { slerp(in, bv, tv, out, n); },
-            [&](std::size_t i) { return slerp(a[i + 1], b[i + 1], ts[i + 1]); });
+        check_blends(a, b, T(0.3), n);
+        check_blends<T>(a, b, ts.data() + 1, n);
+    }
+}
+
+// The test above puts a NaN or an extreme weight into nearly every chunk of 64 (the kernels' unit),
+// so those chunks go element by element; here every element is unit and every weight in [-1, 2],
+// so every chunk takes the vector path (float slerp: the polynomial kernel; nlerp: the lanes).
+TEMPLATE_TEST_CASE("batch nlerp and slerp on clean input (every chunk vectorized) equal nlerp and slerp bitwise",
+                   "[batch]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    rng g(613);
+    for (std::size_t n : sizes) {
+        INFO("n = " << n);
+        std::vector<quat<T>> a(n + 1), b(n + 1);
+        for (auto& q : a) q = random_unit<T>(g);
+        for (auto& q : b) q = random_unit<T>(g);
+        std::vector<T> ts(n + 1);
+        for (auto& t : ts) t = uniform<T>(g, T(-1), T(2));
+        for (const T t : {T(0.3), T(0.7), T(-0.75), T(1.9)}) check_blends(a, b, t, n);  // both ends, extrapolation
+        check_blends<T>(a, b, ts.data() + 1, n);
     }
 }
 
