@@ -294,6 +294,48 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
     }
     return 0;
 }
+#endif
+
+// m (a multiple of 4) array-of-structs quaternions to four component arrays, and back: four at a
+// time through the 4x4 transpose where the quaternion is one 16-byte vector (float), which costs
+// clang -O2 a third of what a component at a time does (1.7 ns an element for slerp's copies).
+template <class T>
+HAMILTON_DETAIL_INLINE void split_quats(const quat<T>* q, std::size_t m, T* x, T* y, T* z, T* w) noexcept {
+#if HAMILTON_DETAIL_NLERP_LANES
+    if constexpr (sizeof(quat<T>) == 16) {
+        using v4 = typename lanes<T, 16>::v4;
+        for (std::size_t j = 0; j < m; j += 4) {
+            v4 r0, r1, r2, r3, c0, c1, c2, c3;
+            std::memcpy(&r0, &q[j], sizeof r0), std::memcpy(&r1, &q[j + 1], sizeof r1);
+            std::memcpy(&r2, &q[j + 2], sizeof r2), std::memcpy(&r3, &q[j + 3], sizeof r3);
+            HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, c0, c1, c2, c3);
+            std::memcpy(x + j, &c0, sizeof c0), std::memcpy(y + j, &c1, sizeof c1);
+            std::memcpy(z + j, &c2, sizeof c2), std::memcpy(w + j, &c3, sizeof c3);
+        }
+        return;
+    }
+#endif
+    for (std::size_t j = 0; j < m; ++j) x[j] = q[j].x, y[j] = q[j].y, z[j] = q[j].z, w[j] = q[j].w;
+}
+template <class T>
+HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const T* w, std::size_t m, quat<T>* q) noexcept {
+#if HAMILTON_DETAIL_NLERP_LANES
+    if constexpr (sizeof(quat<T>) == 16) {
+        using v4 = typename lanes<T, 16>::v4;
+        for (std::size_t j = 0; j < m; j += 4) {
+            v4 c0, c1, c2, c3, r0, r1, r2, r3;
+            std::memcpy(&c0, x + j, sizeof c0), std::memcpy(&c1, y + j, sizeof c1);
+            std::memcpy(&c2, z + j, sizeof c2), std::memcpy(&c3, w + j, sizeof c3);
+            HAMILTON_DETAIL_TRANSPOSE4(c0, c1, c2, c3, r0, r1, r2, r3);
+            std::memcpy(static_cast<void*>(&q[j]), &r0, sizeof r0), std::memcpy(static_cast<void*>(&q[j + 1]), &r1, sizeof r1);
+            std::memcpy(static_cast<void*>(&q[j + 2]), &r2, sizeof r2), std::memcpy(static_cast<void*>(&q[j + 3]), &r3, sizeof r3);
+        }
+        return;
+    }
+#endif
+    for (std::size_t j = 0; j < m; ++j) q[j] = quat<T>{x[j], y[j], z[j], w[j]};
+}
+#if HAMILTON_DETAIL_NLERP_LANES
 #undef HAMILTON_DETAIL_TRANSPOSE4
 #endif
 
@@ -702,9 +744,12 @@ void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>
 #endif
 }
 
-// slerp's fast path for float over one chunk, in three passes over arrays (unit-stride loops the
-// compilers vectorize, float and double lanes alike): the arc's start p, the orthogonal part e and
-// |e|², then the square roots, then the angle and the point. The same expressions as slerp() (its
+// slerp's fast path for float over one chunk, in passes over arrays (unit-stride loops the
+// compilers vectorize, float and double lanes alike): the arc's start p and q - p, the orthogonal
+// part e and |e|², the square roots, the angle, its weights, and the point. Short passes, because
+// one loop body of 250 instructions and a 70-cycle dependency chain leaves the out-of-order core
+// one iteration to overlap: six passes instead of three took the chunk from 7.5 to 6.2 ns an
+// element with g++ -O2 and from 7.2 to 5.9 with clang -O2 (Zen 5). The same expressions as slerp() (its
 // flip, the evaluation from the nearer end, arc_point_near with polynomial_arc), so the same bits.
 // Flags an element that slerp() sends elsewhere: NaN (which makes |e|² or s NaN), |e|² out of
 // squares_in_range (p = q, or an extreme component), |s| > 1 (t outside [-1, 2]).
@@ -729,68 +774,55 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned sle
         const quat<float> q{from_b ? a.x : b.x, from_b ? a.y : b.y, from_b ? a.z : b.z, from_b ? a.w : b.w};
         const float s = select_bits(from_b, 1.0f - t, t);
         const quat<float> d = q - p;
+        f[i] = std::fabs(s) <= sin_cos_poly_s_max ? 0.0f : 1.0f;
+        px[i] = p.x, py[i] = p.y, pz[i] = p.z, pw[i] = p.w;
+        ex[i] = d.x, ey[i] = d.y, ez[i] = d.z, ew[i] = d.w;
+        cs[i] = c, ss[i] = s;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+        const quat<float> p{px[i], py[i], pz[i], pw[i]}, d{ex[i], ey[i], ez[i], ew[i]};
         const quat<float> e = d - dot(p, d) * p;
         const float nn = length_squared(e);
-        const float abs_s = std::fabs(s);
-        f[i] = out_of_range_flag(nn) + (abs_s <= sin_cos_poly_s_max ? 0.0f : 1.0f);
-        px[i] = p.x, py[i] = p.y, pz[i] = p.z, pw[i] = p.w;
+        f[i] += out_of_range_flag(nn);
         ex[i] = e.x, ey[i] = e.y, ez[i] = e.z, ew[i] = e.w;
-        n[i] = nn, root[i] = nn, cs[i] = c, ss[i] = s;
+        n[i] = nn, root[i] = nn;
     }
     if (any_flag(f, m)) return 1;
     sqrt_chunk(root, m);
+    alignas(64) double omega[anim_chunk];
+    for (std::size_t i = 0; i < m; ++i) omega[i] = arc_angle_select(n[i], cs[i], root[i]);
+    for (std::size_t i = 0; i < m; ++i) arc_weights_poly(omega[i], ss[i], root[i], cs[i], ss[i]);
     for (std::size_t i = 0; i < m; ++i) {
-        const float sin_omega = root[i];
-        float cos_h, k;
-        arc_weights_poly(arc_angle_select(n[i], cs[i], sin_omega), ss[i], sin_omega, cos_h, k);
+        const float cos_h = cs[i], k = ss[i];
         const quat<float> r = cos_h * quat<float>{px[i], py[i], pz[i], pw[i]} + k * quat<float>{ex[i], ey[i], ez[i], ew[i]};
         out->ax[i] = r.x, out->ay[i] = r.y, out->az[i] = r.z, out->aw[i] = r.w;
     }
     return 0;
 }
 
-// slerp() element by element where its arc angle, sine and cosine are calls into <cmath> (double,
-// long double: no compiler vectorizes those without -ffast-math, whose vector versions would change
-// the results); float by chunks through slerp_chunk, copied in first (so in place is safe).
-template <class T, class A, class B, class W, class Out>
-HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
-                                                std::size_t n) noexcept {
-    if constexpr (polynomial_arc<T>) {
-        slerp_block in, res;
-        for (std::size_t i = 0; i < n; i += anim_chunk) {
-            const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
-            const std::size_t bulk = m & ~std::size_t(15);
-            std::size_t done = 0;
-            for (std::size_t j = 0; j < bulk; ++j) {
-                const quat<T> qa = a(i + j), qb = b(i + j);
-                in.ax[j] = qa.x, in.ay[j] = qa.y, in.az[j] = qa.z, in.aw[j] = qa.w;
-                in.bx[j] = qb.x, in.by[j] = qb.y, in.bz[j] = qb.z, in.bw[j] = qb.w;
-                in.t[j] = t(i + j);
-            }
-            if (bulk != 0 && slerp_chunk(&in, &res, bulk) == 0) {
-                for (std::size_t j = 0; j < bulk; ++j) out(i + j, quat<T>{res.ax[j], res.ay[j], res.az[j], res.aw[j]});
-                done = bulk;
-            }
-            for (std::size_t j = done; j < m; ++j) out(i + j, slerp(a(i + j), b(i + j), t(i + j)));
-        }
-    } else {
-        for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
-    }
-}
+// slerp_kernel's accessors: element i, and (copy, store) m elements from i as component arrays.
 template <class T>
 struct aos_in {
     const quat<T>* p;
     quat<T> operator()(std::size_t i) const noexcept { return p[i]; }
+    void copy(std::size_t i, std::size_t m, T* x, T* y, T* z, T* w) const noexcept { split_quats(p + i, m, x, y, z, w); }
 };
 template <class T>
 struct soa_in {
     quat_arrays<const T> a;
     quat<T> operator()(std::size_t i) const noexcept { return {a.x[i], a.y[i], a.z[i], a.w[i]}; }
+    void copy(std::size_t i, std::size_t m, T* x, T* y, T* z, T* w) const noexcept {
+        std::memcpy(x, a.x + i, m * sizeof(T)), std::memcpy(y, a.y + i, m * sizeof(T));
+        std::memcpy(z, a.z + i, m * sizeof(T)), std::memcpy(w, a.w + i, m * sizeof(T));
+    }
 };
 template <class T>
 struct aos_out {
     quat<T>* p;
     void operator()(std::size_t i, const quat<T>& q) const noexcept { p[i] = q; }
+    void store(std::size_t i, std::size_t m, const T* x, const T* y, const T* z, const T* w) const noexcept {
+        join_quats(x, y, z, w, m, p + i);
+    }
 };
 template <class T>
 struct soa_out {
@@ -801,17 +833,52 @@ struct soa_out {
         a.z[i] = q.z;
         a.w[i] = q.w;
     }
+    void store(std::size_t i, std::size_t m, const T* x, const T* y, const T* z, const T* w) const noexcept {
+        std::memcpy(a.x + i, x, m * sizeof(T)), std::memcpy(a.y + i, y, m * sizeof(T));
+        std::memcpy(a.z + i, z, m * sizeof(T)), std::memcpy(a.w + i, w, m * sizeof(T));
+    }
 };
 template <class T>
 struct one_weight {
     T t;
     T operator()(std::size_t) const noexcept { return t; }
+    void copy(std::size_t, std::size_t m, T* dst) const noexcept {
+        for (std::size_t j = 0; j < m; ++j) dst[j] = t;
+    }
 };
 template <class T>
 struct weights {
     const T* t;
     T operator()(std::size_t i) const noexcept { return t[i]; }
+    void copy(std::size_t i, std::size_t m, T* dst) const noexcept { std::memcpy(dst, t + i, m * sizeof(T)); }
 };
+
+// slerp() element by element where its arc angle, sine and cosine are calls into <cmath> (double,
+// long double: no compiler vectorizes those without -ffast-math, whose vector versions would change
+// the results); float by chunks through slerp_chunk, copied in first (so in place is safe) by the
+// accessors' copy and store (four quaternions through one transpose, array-of-structs).
+template <class T, class A, class B, class W, class Out>
+HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t, const Out out,
+                                                std::size_t n) noexcept {
+    if constexpr (polynomial_arc<T>) {
+        slerp_block in, res;
+        for (std::size_t i = 0; i < n; i += anim_chunk) {
+            const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+            const std::size_t bulk = m & ~std::size_t(15);
+            std::size_t done = 0;
+            a.copy(i, bulk, in.ax, in.ay, in.az, in.aw);
+            b.copy(i, bulk, in.bx, in.by, in.bz, in.bw);
+            t.copy(i, bulk, in.t);
+            if (bulk != 0 && slerp_chunk(&in, &res, bulk) == 0) {
+                out.store(i, bulk, res.ax, res.ay, res.az, res.aw);
+                done = bulk;
+            }
+            for (std::size_t j = done; j < m; ++j) out(i + j, slerp(a(i + j), b(i + j), t(i + j)));
+        }
+    } else {
+        for (std::size_t i = 0; i < n; ++i) out(i, slerp(a(i), b(i), t(i)));
+    }
+}
 
 // rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair per element.
 template <class T>

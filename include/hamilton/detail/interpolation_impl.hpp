@@ -128,8 +128,9 @@ inline float select_bits(bool c, float x, float y) noexcept {
 // x² given as n and c² (rounded to float) so that the polynomial need not wait for a square root.
 // Two spellings of the same arithmetic: arc_angle_branch for slerp() (a branch the predictor
 // learns, so that asin(c) need not wait for |e|²), arc_angle_select for the batch kernel (no branch
-// in its loop: float selects, and the second form as π/2 + (-1) asin(c) with selected
-// coefficients). 0 π/2 + 1 a and 1 π/2 + (-1) a are a and π/2 - a exactly: the same bits.
+// in its loop: float selects, and the second form as 1 π/2 + asin(-c) with a selected
+// coefficient). asin_poly is odd in x bit for bit (every rounding is symmetric), so 0 π/2 + a and
+// 1 π/2 + asin_poly(-c) are a and π/2 - asin_poly(c) exactly: the same bits.
 HAMILTON_DETAIL_INLINE double arc_angle_branch(float n, float c, float sin_omega) noexcept {
     if (n < c * c)
         return asin_poly(static_cast<double>(sin_omega < 1.0f ? sin_omega : 1.0f), static_cast<double>(n < 1.0f ? n : 1.0f));
@@ -140,9 +141,9 @@ HAMILTON_DETAIL_INLINE double arc_angle_select(float n, float c, float sin_omega
     const float xe = sin_omega < 1.0f ? sin_omega : 1.0f, ze = n < 1.0f ? n : 1.0f;
     const float xc = c < 1.0f ? c : 1.0f, zc = xc * xc;
     const bool below = n < c * c;
-    const float x = select_bits(below, xe, xc), z = select_bits(below, ze, zc);
-    const float sign = select_bits(below, 1.0f, -1.0f), quarter = select_bits(below, 0.0f, 1.0f);
-    return static_cast<double>(quarter) * (pi<double> / 2) + static_cast<double>(sign) * asin_poly(static_cast<double>(x), static_cast<double>(z));
+    const float x = select_bits(below, xe, -xc), z = select_bits(below, ze, zc);
+    const float quarter = select_bits(below, 0.0f, 1.0f);
+    return static_cast<double>(quarter) * (pi<double> / 2) + asin_poly(static_cast<double>(x), static_cast<double>(z));
 }
 // The point's weights from Ω (double) and s, |s| <= 1: cos sΩ and sin sΩ / |e|, each rounded to
 // float once.
