@@ -346,7 +346,13 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
     const std::size_t bulk = m & ~std::size_t(15);
     unsigned bad = 0;
     if constexpr (Op == quat_op::compose) {
+#if defined(__GNUC__) && !defined(__clang__)
+        // Whole quaternions: g++ then multiplies each in its lanes with in-lane permutes (its -O3
+        // code for a plain loop), 0.66 against 0.74 ns with AVX-512; clang needs the components.
+        for (std::size_t i = 0; i < bulk; ++i) out[i] = a[i] * b[i];
+#else
         for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
+#endif
     } else if constexpr (Op == quat_op::normalize) {
         T n[anim_chunk];
         T f[anim_chunk];
@@ -497,6 +503,14 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     if constexpr (!soa) {
         alias_a = arr.out == arr.a;
         alias_b = binary && arr.out == arr.b;
+    }
+    if constexpr (!soa && Op == quat_op::compose) {
+        if (!alias_a && !alias_b) {  // no chunk copies and no local arrays: one call for all of it
+            const std::size_t bulk = n & ~std::size_t(15);
+            quat_kernel<Op, TS>(arr.a, arr.b, t, arr.out, bulk);
+            for (std::size_t j = bulk; j < n; ++j) arr.out[j] = arr.a[j] * arr.b[j];
+            return;
+        }
     }
     quat<T> ca[anim_chunk], cb[anim_chunk], co[anim_chunk];
     for (std::size_t i = 0; i < n; i += anim_chunk) {
