@@ -894,7 +894,18 @@ HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t,
     }
 }
 
-// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair per element.
+// One value loaded from memory that g++ must keep in a register: with its znver3 tuning (what
+// -march=native picks on Zen 3 to 5) g++ otherwise reads the array again at every use, as a memory
+// operand (23 loads per 16 pairs instead of 7; 2.8x slower where the loads split cache lines).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__)
+#define HAMILTON_DETAIL_KEEP_IN_REGISTER(v) __asm__("" : "+v"(v))
+#else
+#define HAMILTON_DETAIL_KEEP_IN_REGISTER(v) static_cast<void>(0)
+#endif
+
+// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair's expressions
+// (the same bits), in the widest GNU vectors where there are (each input loaded once), else per
+// element.
 template <class T>
 HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
     const T* HAMILTON_DETAIL_ANIM_RESTRICT qx, const T* HAMILTON_DETAIL_ANIM_RESTRICT qy,
@@ -903,10 +914,35 @@ HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs
     const T* HAMILTON_DETAIL_ANIM_RESTRICT iz, T* HAMILTON_DETAIL_ANIM_RESTRICT ox, T* HAMILTON_DETAIL_ANIM_RESTRICT oy,
     T* HAMILTON_DETAIL_ANIM_RESTRICT oz, std::size_t m) noexcept {
     std::size_t i = 0;
+#if HAMILTON_DETAIL_NLERP_LANES
+    if constexpr (nlerp_soa_lanes<T>) {
+        using v4 = typename lanes<T, soa_vector_bytes>::v4;
+        constexpr std::size_t step = lanes<T, soa_vector_bytes>::count;
+        const auto get = [](const T* p) {
+            v4 r;
+            std::memcpy(&r, p, sizeof r);
+            HAMILTON_DETAIL_KEEP_IN_REGISTER(r);
+            return r;
+        };
+        for (; i + step <= m; i += step) {
+            const v4 x = get(qx + i), y = get(qy + i), z = get(qz + i), w = get(qw + i);
+            const v4 vx = get(ix + i), vy = get(iy + i), vz = get(iz + i);
+            const v4 ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
+            const v4 tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
+            const v4 wx = w * tx, wy = w * ty, wz = w * tz;
+            const v4 cx = y * tz, dx = z * ty, cy = z * tx, dy = x * tz, cz = x * ty, dz = y * tx;
+            const v4 rx = vx + wx + (cx - dx), ry = vy + wy + (cy - dy), rz = vz + wz + (cz - dz);
+            std::memcpy(ox + i, &rx, sizeof rx);
+            std::memcpy(oy + i, &ry, sizeof ry);
+            std::memcpy(oz + i, &rz, sizeof rz);
+        }
+    }
+#endif
     for (const std::size_t bulk = m & ~std::size_t(15); i < bulk; ++i)
         rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
     for (; i < m; ++i) rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
 }
+#undef HAMILTON_DETAIL_KEEP_IN_REGISTER
 
 // In place (an output array is its input array), one chunk at a time from a stack copy of the points.
 template <class T>
