@@ -927,11 +927,8 @@ HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs
         for (; i + step <= m; i += step) {
             const v4 x = get(qx + i), y = get(qy + i), z = get(qz + i), w = get(qw + i);
             const v4 vx = get(ix + i), vy = get(iy + i), vz = get(iz + i);
-            const v4 ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
-            const v4 tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
-            const v4 wx = w * tx, wy = w * ty, wz = w * tz;
-            const v4 cx = y * tz, dx = z * ty, cy = z * tx, dy = x * tz, cz = x * ty, dz = y * tx;
-            const v4 rx = vx + wx + (cx - dx), ry = vy + wy + (cy - dy), rz = vz + wz + (cz - dz);
+            v4 rx, ry, rz;
+            rotate_pair_terms<T>(x, y, z, w, vx, vy, vz, rx, ry, rz);
             std::memcpy(ox + i, &rx, sizeof rx);
             std::memcpy(oy + i, &ry, sizeof ry);
             std::memcpy(oz + i, &rz, sizeof rz);

@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "../config.hpp"
 #include "../quat.hpp"
@@ -185,24 +186,79 @@ void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy
 
 // Many pairs: out[i] = rotate(q[i], in[i]), the quaternion fast form written out component by
 // component in the same association as rotate() so that the results are the same.
-template <class T>
-HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy, T vz, T& ox, T& oy, T& oz) noexcept {
+// V: T, or a GNU vector of T (the vector kernels below run the same expressions lane by lane).
+template <class T, class V>
+HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair_terms(V x, V y, V z, V w, V vx, V vy, V vz, V& ox, V& oy,
+                                                          V& oz) noexcept {
     // t = 2 (u × v); v' = v + w t + u × t, as rotation.hpp's rotate(), with its rounded (never
     // fused) products, one per statement, so the results agree also where the target has FMA.
-    const T ax = q.y * vz, bx = q.z * vy, ay = q.z * vx, by = q.x * vz, az = q.x * vy, bz = q.y * vx;
-    const T tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
-    const T wx = q.w * tx, wy = q.w * ty, wz = q.w * tz;
-    const T cx = q.y * tz, dx = q.z * ty, cy = q.z * tx, dy = q.x * tz, cz = q.x * ty, dz = q.y * tx;
+    const V ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
+    const V tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
+    const V wx = w * tx, wy = w * ty, wz = w * tz;
+    const V cx = y * tz, dx = z * ty, cy = z * tx, dy = x * tz, cz = x * ty, dz = y * tx;
     ox = vx + wx + (cx - dx);
     oy = vy + wy + (cy - dy);
     oz = vz + wz + (cz - dz);
 }
+template <class T>
+HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy, T vz, T& ox, T& oy, T& oz) noexcept {
+    rotate_pair_terms<T>(q.x, q.y, q.z, q.w, vx, vy, vz, ox, oy, oz);
+}
+
+// Four float pairs in SSE lanes where there is no AVX (g++ leaves the array-of-structs loop scalar
+// at -O2: 2.8 ns a pair against 1.8): the quaternions transposed into x, y, z, w, the three vectors
+// of four points into vx, vy, vz, rotate_pair's expressions on them (the same bits: without FMA
+// nothing contracts), and the results interleaved back. Reads every input before the first store,
+// so src may be dst (in place). With AVX the compilers' own loops are faster (measured).
+#if defined(__SSE2__) && !defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)
+#define HAMILTON_DETAIL_PAIRS_LANES 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_PAIRS_LANES
+#define HAMILTON_DETAIL_PAIRS_LANES 0
+#endif
+#if HAMILTON_DETAIL_PAIRS_LANES
+HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
+    static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
+    typedef float v4 __attribute__((vector_size(16)));
+    v4 r0, r1, r2, r3, a0, a1, a2;
+    std::memcpy(&r0, q, sizeof r0);
+    std::memcpy(&r1, q + 1, sizeof r1);
+    std::memcpy(&r2, q + 2, sizeof r2);
+    std::memcpy(&r3, q + 3, sizeof r3);
+    std::memcpy(&a0, src, sizeof a0);  // x0 y0 z0 x1
+    std::memcpy(&a1, src + 4, sizeof a1);  // y1 z1 x2 y2
+    std::memcpy(&a2, src + 8, sizeof a2);  // z2 x3 y3 z3
+    const v4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5), t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
+    const v4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5), t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
+    const v4 x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), y = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    const v4 z = __builtin_shufflevector(t1, t3, 0, 1, 4, 5), w = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    const v4 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
+    const v4 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
+    const v4 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
+    v4 rx, ry, rz;
+    rotate_pair_terms<float>(x, y, z, w, vx, vy, vz, rx, ry, rz);
+    const v4 lo = __builtin_shufflevector(rx, ry, 0, 4, 1, 5);  // x0 y0 x1 y1
+    const v4 hi = __builtin_shufflevector(rx, ry, 2, 6, 3, 7);  // x2 y2 x3 y3
+    const v4 o0 = __builtin_shufflevector(lo, rz, 0, 1, 4, 2);
+    const v4 o1 = __builtin_shufflevector(__builtin_shufflevector(lo, rz, 3, 5, 3, 5), hi, 0, 1, 4, 5);
+    const v4 o2 = __builtin_shufflevector(__builtin_shufflevector(rz, hi, 2, 6, 7, 3), rz, 0, 1, 2, 7);
+    std::memcpy(dst, &o0, sizeof o0);
+    std::memcpy(dst + 4, &o1, sizeof o1);
+    std::memcpy(dst + 8, &o2, sizeof o2);
+}
+#endif
 
 template <class T>
 HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs(const quat<T>* HAMILTON_DETAIL_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_RESTRICT in,
                   vec3<T>* HAMILTON_DETAIL_RESTRICT out, std::size_t n) noexcept {
     std::size_t i = 0;
+#if HAMILTON_DETAIL_PAIRS_LANES
+    if constexpr (std::is_same_v<T, float>)
+        for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &in[i].x, &out[i].x);
+#endif
     for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
         rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
     for (; i < n; ++i) rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
@@ -213,6 +269,10 @@ HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs_inplace(const quat<T>* HAMILTON_DETAIL_RESTRICT q, vec3<T>* HAMILTON_DETAIL_RESTRICT p,
                           std::size_t n) noexcept {
     std::size_t i = 0;
+#if HAMILTON_DETAIL_PAIRS_LANES
+    if constexpr (std::is_same_v<T, float>)
+        for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &p[i].x, &p[i].x);
+#endif
     for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
         rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
     for (; i < n; ++i) rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
