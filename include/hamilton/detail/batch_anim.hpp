@@ -203,18 +203,6 @@ inline constexpr std::size_t soa_vector_bytes = 32;
 #else
 inline constexpr std::size_t soa_vector_bytes = 16;
 #endif
-// The 4x4 transpose: rows r0..r3 (four quaternions) to columns (x, y, z, w), and back.
-#define HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, c0, c1, c2, c3)                 \
-    do {                                                                        \
-        const v4 t0_ = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);             \
-        const v4 t1_ = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);             \
-        const v4 t2_ = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);             \
-        const v4 t3_ = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);             \
-        c0 = __builtin_shufflevector(t0_, t2_, 0, 1, 4, 5);                     \
-        c1 = __builtin_shufflevector(t0_, t2_, 2, 3, 6, 7);                     \
-        c2 = __builtin_shufflevector(t1_, t3_, 0, 1, 4, 5);                     \
-        c3 = __builtin_shufflevector(t1_, t3_, 2, 3, 6, 7);                     \
-    } while (false)
 
 // A and Out: quaternion pointers (AoS) or quat_arrays views (SoA), already offset to the chunk.
 // Nothing is stored when an element needs the cold path (the driver then recomputes the chunk from
@@ -336,7 +324,6 @@ HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const
     for (std::size_t j = 0; j < m; ++j) q[j] = quat<T>{x[j], y[j], z[j], w[j]};
 }
 #if HAMILTON_DETAIL_NLERP_LANES
-#undef HAMILTON_DETAIL_TRANSPOSE4
 #endif
 
 template <quat_op Op, std::size_t TS, class T>
@@ -894,18 +881,10 @@ HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t,
     }
 }
 
-// One value loaded from memory that g++ must keep in a register: with its znver3 tuning (what
-// -march=native picks on Zen 3 to 5) g++ otherwise reads the array again at every use, as a memory
-// operand (23 loads per 16 pairs instead of 7; 2.8x slower where the loads split cache lines).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__)
-#define HAMILTON_DETAIL_KEEP_IN_REGISTER(v) __asm__("" : "+v"(v))
-#else
-#define HAMILTON_DETAIL_KEEP_IN_REGISTER(v) static_cast<void>(0)
-#endif
-
 // rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair's expressions
-// (the same bits), in the widest GNU vectors where there are (each input loaded once), else per
-// element.
+// (the same bits), in the widest GNU vectors where there are, else per element. Each input vector
+// is pinned: g++'s znver3 tuning (what -march=native picks on Zen 3 to 5) otherwise re-reads it at
+// every use, 23 loads per 16 pairs instead of 7 (2.8x slower where the loads split cache lines).
 template <class T>
 HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
     const T* HAMILTON_DETAIL_ANIM_RESTRICT qx, const T* HAMILTON_DETAIL_ANIM_RESTRICT qy,
@@ -921,7 +900,7 @@ HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs
         const auto get = [](const T* p) {
             v4 r;
             std::memcpy(&r, p, sizeof r);
-            HAMILTON_DETAIL_KEEP_IN_REGISTER(r);
+            HAMILTON_DETAIL_PIN(r);
             return r;
         };
         for (; i + step <= m; i += step) {
@@ -939,7 +918,6 @@ HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs
         rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
     for (; i < m; ++i) rotate_pair(quat<T>{qx[i], qy[i], qz[i], qw[i]}, ix[i], iy[i], iz[i], ox[i], oy[i], oz[i]);
 }
-#undef HAMILTON_DETAIL_KEEP_IN_REGISTER
 
 // In place (an output array is its input array), one chunk at a time from a stack copy of the points.
 template <class T>

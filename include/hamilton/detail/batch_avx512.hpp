@@ -21,9 +21,16 @@
     defined(__AVX512F__) && !defined(HAMILTON_NO_GNU_VECTORS)
 #define HAMILTON_DETAIL_GNU_VECTORS 1
 #define HAMILTON_DETAIL_VECTOR_BYTES 64
-#define HAMILTON_DETAIL_PIN(a, b, c) __asm__("" : "+v"(a), "+v"(b), "+v"(c))
 #else
 #define HAMILTON_DETAIL_GNU_VECTORS 0
+#endif
+// An empty asm that keeps v, a vector just loaded, in a register: g++'s generic and znver tunings
+// otherwise fold the load into every arithmetic use of v (see map_soa_vectors below, and the pairs
+// SoA kernel in batch_anim.hpp). Nothing for other compilers, which load once anyway.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__)
+#define HAMILTON_DETAIL_PIN(v) __asm__("" : "+v"(v))
+#else
+#define HAMILTON_DETAIL_PIN(v) static_cast<void>(0)
 #endif
 
 namespace hamilton {
@@ -77,7 +84,9 @@ std::size_t map_soa_vectors(const F& f, const T* ix, const T* iy, const T* iz, T
         std::memcpy(&x, ix + i, sizeof(V));
         std::memcpy(&y, iy + i, sizeof(V));
         std::memcpy(&z, iz + i, sizeof(V));
-        HAMILTON_DETAIL_PIN(x, y, z);
+        HAMILTON_DETAIL_PIN(x);
+        HAMILTON_DETAIL_PIN(y);
+        HAMILTON_DETAIL_PIN(z);
         f(x, y, z, rx, ry, rz);
         if constexpr (Stream) {
             stream_store(ox + i, rx);
@@ -178,7 +187,9 @@ std::size_t map_aos_vectors(const point_map<Op, T>& f, const vec3<T>* in, vec3<T
         std::memcpy(&a0, src, sizeof(V));
         std::memcpy(&a1, src + lanes, sizeof(V));
         std::memcpy(&a2, src + 2 * lanes, sizeof(V));
-        HAMILTON_DETAIL_PIN(a0, a1, a2);
+        HAMILTON_DETAIL_PIN(a0);
+        HAMILTON_DETAIL_PIN(a1);
+        HAMILTON_DETAIL_PIN(a2);
         if constexpr (Op == batch_op::rotate_about) {
             a0 = a0 - kc0;
             a1 = a1 - kc1;

@@ -218,6 +218,20 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy
 #ifndef HAMILTON_DETAIL_PAIRS_LANES
 #define HAMILTON_DETAIL_PAIRS_LANES 0
 #endif
+// The 4x4 transpose of GNU vectors of type v4 (here and in batch_anim.hpp): rows r0..r3 (four
+// quaternions) to columns (x, y, z, w), and back.
+#define HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, c0, c1, c2, c3)                 \
+    do {                                                                        \
+        const v4 t0_ = __builtin_shufflevector(r0, r1, 0, 4, 1, 5);             \
+        const v4 t1_ = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);             \
+        const v4 t2_ = __builtin_shufflevector(r2, r3, 0, 4, 1, 5);             \
+        const v4 t3_ = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);             \
+        c0 = __builtin_shufflevector(t0_, t2_, 0, 1, 4, 5);                     \
+        c1 = __builtin_shufflevector(t0_, t2_, 2, 3, 6, 7);                     \
+        c2 = __builtin_shufflevector(t1_, t3_, 0, 1, 4, 5);                     \
+        c3 = __builtin_shufflevector(t1_, t3_, 2, 3, 6, 7);                     \
+    } while (false)
+
 #if HAMILTON_DETAIL_PAIRS_LANES
 HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
@@ -230,10 +244,8 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, 
     std::memcpy(&a0, src, sizeof a0);  // x0 y0 z0 x1
     std::memcpy(&a1, src + 4, sizeof a1);  // y1 z1 x2 y2
     std::memcpy(&a2, src + 8, sizeof a2);  // z2 x3 y3 z3
-    const v4 t0 = __builtin_shufflevector(r0, r1, 0, 4, 1, 5), t1 = __builtin_shufflevector(r0, r1, 2, 6, 3, 7);
-    const v4 t2 = __builtin_shufflevector(r2, r3, 0, 4, 1, 5), t3 = __builtin_shufflevector(r2, r3, 2, 6, 3, 7);
-    const v4 x = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), y = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-    const v4 z = __builtin_shufflevector(t1, t3, 0, 1, 4, 5), w = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    v4 x, y, z, w;
+    HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, x, y, z, w);
     const v4 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
     const v4 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
     const v4 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
@@ -249,16 +261,28 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, 
     std::memcpy(dst + 8, &o2, sizeof o2);
 }
 #endif
+// The leading pairs that rotate_four_pairs takes (float: all but the last n % 4); returns how many.
+template <class T>
+HAMILTON_DETAIL_NO_CONTRACT inline std::size_t rotate_pairs_lanes(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
+                                                                   std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_PAIRS_LANES
+    if constexpr (std::is_same_v<T, float>)
+        for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &in[i].x, &out[i].x);
+#else
+    static_cast<void>(q);
+    static_cast<void>(in);
+    static_cast<void>(out);
+    static_cast<void>(n);
+#endif
+    return i;
+}
 
 template <class T>
 HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs(const quat<T>* HAMILTON_DETAIL_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_RESTRICT in,
                   vec3<T>* HAMILTON_DETAIL_RESTRICT out, std::size_t n) noexcept {
-    std::size_t i = 0;
-#if HAMILTON_DETAIL_PAIRS_LANES
-    if constexpr (std::is_same_v<T, float>)
-        for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &in[i].x, &out[i].x);
-#endif
+    std::size_t i = rotate_pairs_lanes(q, in, out, n);
     for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
         rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
     for (; i < n; ++i) rotate_pair(q[i], in[i].x, in[i].y, in[i].z, out[i].x, out[i].y, out[i].z);
@@ -268,11 +292,7 @@ template <class T>
 HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs_inplace(const quat<T>* HAMILTON_DETAIL_RESTRICT q, vec3<T>* HAMILTON_DETAIL_RESTRICT p,
                           std::size_t n) noexcept {
-    std::size_t i = 0;
-#if HAMILTON_DETAIL_PAIRS_LANES
-    if constexpr (std::is_same_v<T, float>)
-        for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &p[i].x, &p[i].x);
-#endif
+    std::size_t i = rotate_pairs_lanes(q, p, p, n);
     for (const std::size_t bulk = whole_blocks(n); i < bulk; ++i)
         rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
     for (; i < n; ++i) rotate_pair(q[i], p[i].x, p[i].y, p[i].z, p[i].x, p[i].y, p[i].z);
