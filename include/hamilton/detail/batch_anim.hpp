@@ -169,13 +169,11 @@ inline void divide_by_sqrt(const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, T* n,
 #ifndef HAMILTON_DETAIL_NLERP_LANES
 #define HAMILTON_DETAIL_NLERP_LANES 0
 #endif
-// Where the array-of-structs form pays (measured): float with SSE only, or with clang (with AVX,
-// g++'s own 8- and 16-lane loop is faster), double with AVX (four doubles in one register; in two
-// SSE registers g++ spills them).
-#if defined(__x86_64__) && defined(__AVX__) && defined(__clang__)
+// Where the array-of-structs form pays (measured): float everywhere (with AVX in 8 or 16 lanes
+// through transpose_groups; g++'s own loop was faster than four lanes, not than these), double with
+// AVX (four doubles in one register; in two SSE registers g++ spills them).
+#if defined(__x86_64__) && defined(__AVX__)
 #define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 1 || fp_format<T> == 2)
-#elif defined(__x86_64__) && defined(__AVX__)
-#define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 2)
 #elif defined(__x86_64__) && defined(__SSE2__)
 #define HAMILTON_DETAIL_NLERP_LANES_FOR(T) (fp_format<T> == 1)
 #else
@@ -211,7 +209,9 @@ template <class T, class A, class Out>
 HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, const Out& out, std::size_t bulk,
                                             std::size_t ts) noexcept {
     constexpr bool soa = std::is_class_v<A>;  // (a __restrict pointer is no std::is_pointer for clang)
-    using L = lanes<T, soa ? soa_vector_bytes : 4 * sizeof(T)>;
+    // Array-of-structs float in the widest vectors too, through transpose_groups (measured faster than
+    // four lanes with AVX and AVX-512); double in four lanes.
+    using L = lanes<T, (soa || fp_format<T> == 1) ? soa_vector_bytes : 4 * sizeof(T)>;
     using v4 = typename L::v4;
     using u4 = typename L::u4;
     using U = typename L::U;
@@ -237,14 +237,16 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
             std::memcpy(&bx, b.x + i, sizeof bx), std::memcpy(&by, b.y + i, sizeof by);
             std::memcpy(&bz, b.z + i, sizeof bz), std::memcpy(&bw, b.w + i, sizeof bw);
         } else {
-            v4 ra[4], rb[4];
-            std::memcpy(static_cast<void*>(ra), a + i, sizeof ra);
-            std::memcpy(static_cast<void*>(rb), b + i, sizeof rb);
-            HAMILTON_DETAIL_TRANSPOSE4(ra[0], ra[1], ra[2], ra[3], x, y, z, w);
-            HAMILTON_DETAIL_TRANSPOSE4(rb[0], rb[1], rb[2], rb[3], bx, by, bz, bw);
+            load_groups(a + i, x, y, z, w);
+            load_groups(b + i, bx, by, bz, bw);
         }
         v4 s;
-        if (ts) std::memcpy(&s, t + i, sizeof s); else s = splat(t[0]);
+        if (ts) {
+            std::memcpy(&s, t + i, sizeof s);
+            if constexpr (!soa) s = in_group_order(s);
+        } else {
+            s = splat(t[0]);
+        }
         const v4 c = x * bx + y * by + z * bz + w * bw + zero;  // dot(a, b) + 0, as flip_sign adds
         const v4 sb = __builtin_bit_cast(v4, __builtin_bit_cast(u4, s) ^ (__builtin_bit_cast(u4, c) & sign));
         const v4 sa = one - s;
@@ -275,9 +277,7 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
             std::memcpy(out.x + i, &q0, sizeof q0), std::memcpy(out.y + i, &q1, sizeof q1);
             std::memcpy(out.z + i, &q2, sizeof q2), std::memcpy(out.w + i, &q3, sizeof q3);
         } else {
-            v4 r[4];
-            HAMILTON_DETAIL_TRANSPOSE4(q0, q1, q2, q3, r[0], r[1], r[2], r[3]);
-            std::memcpy(static_cast<void*>(out + i), r, sizeof r);
+            store_groups(out + i, q0, q1, q2, q3);
         }
     }
     return 0;
@@ -326,13 +326,45 @@ HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const
 #if HAMILTON_DETAIL_NLERP_LANES
 #endif
 
+// compose's kernel for float on x86 in the widest vectors: four vectors of quaternions transposed
+// in groups of four lanes (load_groups: 8 in-lane shuffles), operator*'s expressions on the
+// x, y, z, w vectors (the same bits, and the same contraction as the single product's statements),
+// and transposed back. The compilers' own loops multiply one quaternion per 16-byte lane with
+// permutes and blends (g++ -O3 native 0.70, this 0.25 ns a product in a harness).
+#if HAMILTON_DETAIL_NLERP_LANES && defined(__x86_64__)
+template <class T>
+inline constexpr bool compose_lanes = fp_format<T> == 1;
+template <class T>
+HAMILTON_DETAIL_INLINE void compose_block(const quat<T>* a, const quat<T>* b, quat<T>* out, std::size_t bulk) noexcept {
+    using v4 = typename lanes<T, soa_vector_bytes>::v4;
+    constexpr std::size_t step = lanes<T, soa_vector_bytes>::count;  // quaternions a pass: four vectors
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 px, py, pz, pw, qx, qy, qz, qw;
+        load_groups(a + i, px, py, pz, pw);
+        load_groups(b + i, qx, qy, qz, qw);
+        const v4 rw = pw * qw - px * qx - py * qy - pz * qz;
+        const v4 rx = pw * qx + px * qw + py * qz - pz * qy;
+        const v4 ry = pw * qy + py * qw + pz * qx - px * qz;
+        const v4 rz = pw * qz + pz * qw + px * qy - py * qx;
+        store_groups(out + i, rx, ry, rz, rw);
+    }
+}
+#else
+template <class T>
+inline constexpr bool compose_lanes = false;
+template <class T>
+void compose_block(const quat<T>*, const quat<T>*, quat<T>*, std::size_t) noexcept {}
+#endif
+
 template <quat_op Op, std::size_t TS, class T>
 HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kernel(
     const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT a, const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT b,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT t, quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
     const std::size_t bulk = m & ~std::size_t(15);
     unsigned bad = 0;
-    if constexpr (Op == quat_op::compose) {
+    if constexpr (Op == quat_op::compose && compose_lanes<T>) {
+        compose_block(a, b, out, bulk);
+    } else if constexpr (Op == quat_op::compose) {
 #if defined(__GNUC__) && !defined(__clang__)
         // Whole quaternions: g++ then multiplies each in its lanes with in-lane permutes (its -O3
         // code for a plain loop), 0.66 against 0.74 ns with AVX-512; clang needs the components.

@@ -232,6 +232,70 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy
         c3 = __builtin_shufflevector(t1_, t3_, 2, 3, 6, 7);                     \
     } while (false)
 
+#if defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__))
+#if __has_builtin(__builtin_shufflevector)
+// The same transpose in each group of four lanes of a GNU vector V of 4, 8 or 16 lanes, where one
+// instruction shuffles all groups at once (AVX's and AVX-512's in-lane unpacks). Row k holds N / 4
+// quaternions, one per group; column lane 4 g + j gets quaternion j N / 4 + g of the N. The rows
+// of that permuted order are the same call on the columns, so the same call also transposes back.
+template <class V>
+HAMILTON_DETAIL_INLINE void transpose_groups(const V& r0, const V& r1, const V& r2, const V& r3, V& c0, V& c1, V& c2,
+                                             V& c3) noexcept {
+    using v4 = V;
+    constexpr std::size_t n = sizeof(V) / sizeof(r0[0]);
+    static_assert(n == 4 || n == 8 || n == 16, "4, 8 or 16 lanes");
+    if constexpr (n == 4) {
+        HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, c0, c1, c2, c3);
+    } else if constexpr (n == 8) {
+#define HAMILTON_DETAIL_GROUPS8(a, b, i, j, k, l) \
+    __builtin_shufflevector(a, b, i, j, k, l, (i) + 4, (j) + 4, (k) + 4, (l) + 4)
+        const v4 t0 = HAMILTON_DETAIL_GROUPS8(r0, r1, 0, 8, 1, 9), t1 = HAMILTON_DETAIL_GROUPS8(r0, r1, 2, 10, 3, 11);
+        const v4 t2 = HAMILTON_DETAIL_GROUPS8(r2, r3, 0, 8, 1, 9), t3 = HAMILTON_DETAIL_GROUPS8(r2, r3, 2, 10, 3, 11);
+        c0 = HAMILTON_DETAIL_GROUPS8(t0, t2, 0, 1, 8, 9), c1 = HAMILTON_DETAIL_GROUPS8(t0, t2, 2, 3, 10, 11);
+        c2 = HAMILTON_DETAIL_GROUPS8(t1, t3, 0, 1, 8, 9), c3 = HAMILTON_DETAIL_GROUPS8(t1, t3, 2, 3, 10, 11);
+#undef HAMILTON_DETAIL_GROUPS8
+    } else {
+#define HAMILTON_DETAIL_GROUPS16(a, b, i, j, k, l)                                                                  \
+    __builtin_shufflevector(a, b, i, j, k, l, (i) + 4, (j) + 4, (k) + 4, (l) + 4, (i) + 8, (j) + 8, (k) + 8, (l) + 8, \
+                            (i) + 12, (j) + 12, (k) + 12, (l) + 12)
+        const v4 t0 = HAMILTON_DETAIL_GROUPS16(r0, r1, 0, 16, 1, 17), t1 = HAMILTON_DETAIL_GROUPS16(r0, r1, 2, 18, 3, 19);
+        const v4 t2 = HAMILTON_DETAIL_GROUPS16(r2, r3, 0, 16, 1, 17), t3 = HAMILTON_DETAIL_GROUPS16(r2, r3, 2, 18, 3, 19);
+        c0 = HAMILTON_DETAIL_GROUPS16(t0, t2, 0, 1, 16, 17), c1 = HAMILTON_DETAIL_GROUPS16(t0, t2, 2, 3, 18, 19);
+        c2 = HAMILTON_DETAIL_GROUPS16(t1, t3, 0, 1, 16, 17), c3 = HAMILTON_DETAIL_GROUPS16(t1, t3, 2, 3, 18, 19);
+#undef HAMILTON_DETAIL_GROUPS16
+    }
+}
+// The quaternions q[0, N) as x, y, z, w vectors of N lanes in transpose_groups' order, and back
+// to out. Named vectors, not an array of them: g++ kept such arrays on the stack (16 extra stores
+// a pass of compose).
+template <class V, class Q>
+HAMILTON_DETAIL_INLINE void load_groups(const Q* q, V& x, V& y, V& z, V& w) noexcept {
+    constexpr std::size_t per = sizeof(V) / sizeof(Q);  // quaternions a vector
+    V r0, r1, r2, r3;
+    std::memcpy(&r0, q, sizeof r0), std::memcpy(&r1, q + per, sizeof r1);
+    std::memcpy(&r2, q + 2 * per, sizeof r2), std::memcpy(&r3, q + 3 * per, sizeof r3);
+    transpose_groups(r0, r1, r2, r3, x, y, z, w);
+}
+template <class V, class Q>
+HAMILTON_DETAIL_INLINE void store_groups(Q* out, const V& x, const V& y, const V& z, const V& w) noexcept {
+    constexpr std::size_t per = sizeof(V) / sizeof(Q);
+    V r0, r1, r2, r3;
+    transpose_groups(x, y, z, w, r0, r1, r2, r3);
+    std::memcpy(static_cast<void*>(out), &r0, sizeof r0), std::memcpy(static_cast<void*>(out + per), &r1, sizeof r1);
+    std::memcpy(static_cast<void*>(out + 2 * per), &r2, sizeof r2);
+    std::memcpy(static_cast<void*>(out + 3 * per), &r3, sizeof r3);
+}
+// A vector of one value per quaternion (a weight) in transpose_groups' column order.
+template <class V>
+HAMILTON_DETAIL_INLINE V in_group_order(const V& v) noexcept {
+    constexpr std::size_t n = sizeof(V) / sizeof(v[0]);
+    if constexpr (n == 4) return v;
+    else if constexpr (n == 8) return __builtin_shufflevector(v, v, 0, 2, 4, 6, 1, 3, 5, 7);
+    else return __builtin_shufflevector(v, v, 0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+}
+#endif
+#endif
+
 #if HAMILTON_DETAIL_PAIRS_LANES
 HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
