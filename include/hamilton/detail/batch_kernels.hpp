@@ -300,16 +300,11 @@ HAMILTON_DETAIL_INLINE V in_group_order(const V& v) noexcept {
 HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
     typedef float v4 __attribute__((vector_size(16)));
-    v4 r0, r1, r2, r3, a0, a1, a2;
-    std::memcpy(&r0, q, sizeof r0);
-    std::memcpy(&r1, q + 1, sizeof r1);
-    std::memcpy(&r2, q + 2, sizeof r2);
-    std::memcpy(&r3, q + 3, sizeof r3);
+    v4 x, y, z, w, a0, a1, a2;
+    load_groups(q, x, y, z, w);
     std::memcpy(&a0, src, sizeof a0);  // x0 y0 z0 x1
     std::memcpy(&a1, src + 4, sizeof a1);  // y1 z1 x2 y2
     std::memcpy(&a2, src + 8, sizeof a2);  // z2 x3 y3 z3
-    v4 x, y, z, w;
-    HAMILTON_DETAIL_TRANSPOSE4(r0, r1, r2, r3, x, y, z, w);
     const v4 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
     const v4 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
     const v4 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
