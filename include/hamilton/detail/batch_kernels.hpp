@@ -341,6 +341,9 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_sixteen_pairs(const quat<float>* 
     std::memcpy(&a0, src, sizeof a0);
     std::memcpy(&a1, src + 16, sizeof a1);
     std::memcpy(&a2, src + 32, sizeof a2);
+    // Lane 4 g + j holds point e = 4 j + g; component c is float 3 e + c of a0 a1 a2: the inner
+    // permute takes the floats below 32 (a0, a1), the outer one the rest from a2 (index 16 + k is
+    // a2[k]); the outputs are the inverse (float k of o0 o1 o2 from lane 4 (e % 4) + e / 4, e = k / 3).
     const v16 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 12, 24, 3, 3, 15, 27, 7, 6, 18, 30, 11, 9, 21, 14, 15), a2,
         0, 1, 2, 20, 4, 5, 6, 23, 8, 9, 10, 26, 12, 13, 17, 29);
     const v16 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 13, 25, 3, 4, 16, 28, 7, 7, 19, 31, 11, 10, 22, 14, 15), a2,
