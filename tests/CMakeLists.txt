@@ -30,6 +30,17 @@ foreach(_src IN LISTS _hamilton_tests)
   catch_discover_tests(${_name} DISCOVERY_MODE PRE_TEST)
 endforeach()
 
+# The batch tests again with HAMILTON_NO_GNU_VECTORS: the plain loops that compilers without GNU
+# vectors (MSVC) run, checked bit for bit against the single-element functions on this compiler too.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(_name test_batch test_batch_anim)
+    add_executable(${_name}_plain ${_name}.cpp)
+    target_compile_definitions(${_name}_plain PRIVATE HAMILTON_NO_GNU_VECTORS)
+    target_link_libraries(${_name}_plain PRIVATE hamilton_test_support)
+    catch_discover_tests(${_name}_plain DISCOVERY_MODE PRE_TEST TEST_SUFFIX " [no GNU vectors]")
+  endforeach()
+endif()
+
 # Every header, public and detail/, compiles as the only include of a translation unit.
 file(GLOB _hamilton_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
      ${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp ${PROJECT_SOURCE_DIR}/include/hamilton/detail/*.hpp)

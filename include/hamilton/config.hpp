@@ -6,8 +6,9 @@
 //                               project's own handler, or to nothing to compile the checks out.
 //   HAMILTON_REFUSE_FAST_MATH   turn a fast-math build (-ffast-math, -Ofast, -ffinite-math-only,
 //                               MSVC /fp:fast) into an #error; fast math is supported by default.
-//   HAMILTON_NO_GNU_VECTORS     batch.hpp: use the plain loops also where g++ with AVX-512 would
-//                               take the GNU-vector path and its streaming stores.
+//   HAMILTON_NO_GNU_VECTORS     batch.hpp: plain loops everywhere, no GNU vector types (the g++
+//                               AVX-512 path and its streaming stores, and the lane kernels of
+//                               compose, nlerp, the pairs forms and slerp's copies); the same bits.
 //
 // Every other HAMILTON_DETAIL_* macro is internal and may change without notice.
 #pragma once

@@ -161,7 +161,8 @@ inline void divide_by_sqrt(const quat<T>* HAMILTON_DETAIL_ANIM_RESTRICT q, T* n,
 // shapes (so the same bits, FMA contraction included), the lengths by sqrt_chunk, and the
 // quotients transposed back. The compilers' own vectorization of the plain loop moves each
 // component through a scalar register and back (270 instructions per four elements with SSE2).
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && HAMILTON_DETAIL_HAS_BIT_CAST
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && HAMILTON_DETAIL_HAS_BIT_CAST && \
+    !defined(HAMILTON_NO_GNU_VECTORS)
 #if __has_builtin(__builtin_shufflevector)
 #define HAMILTON_DETAIL_NLERP_LANES 1
 #endif

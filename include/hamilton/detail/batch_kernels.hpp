@@ -210,7 +210,8 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy
 // of four points into vx, vy, vz, rotate_pair's expressions on them (the same bits: without FMA
 // nothing contracts), and the results interleaved back. Reads every input before the first store,
 // so src may be dst (in place). With AVX the compilers' own loops are faster (measured).
-#if defined(__SSE2__) && !defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin)
+#if defined(__SSE2__) && !defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
+    !defined(HAMILTON_NO_GNU_VECTORS)
 #if __has_builtin(__builtin_shufflevector)
 #define HAMILTON_DETAIL_PAIRS_LANES 1
 #endif
@@ -324,7 +325,8 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, 
 // quaternions by load_groups, the 48 floats of the points picked into vx, vy, vz in load_groups'
 // order (two two-source permutes each), rotate_pair's expressions, and the inverse permutes. As
 // rotate_four_pairs, every input is read before the first store, so src may be dst.
-#if defined(__AVX512F__) && defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__AVX512F__) && defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__)) && \
+    !defined(HAMILTON_NO_GNU_VECTORS)
 #if __has_builtin(__builtin_shufflevector)
 #define HAMILTON_DETAIL_PAIRS_LANES16 1
 #endif
