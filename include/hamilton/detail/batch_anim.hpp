@@ -682,6 +682,93 @@ HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out,
 }
 #endif
 
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(__AVX__)
+#define HAMILTON_DETAIL_PALETTE_SSE_FLOAT 1
+// Four vec3 (the 12 floats from p, a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3) as x, y, z.
+inline void split_xyz4(__m128 a, __m128 b, __m128 c, __m128& x, __m128& y, __m128& z) noexcept {
+    x = _mm_shuffle_ps(a, _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)),
+                       _MM_SHUFFLE(2, 0, 2, 0));
+    z = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 3, 0)),
+                       _MM_SHUFFLE(1, 0, 2, 0));
+}
+
+// The float palette in 16-byte vectors, in one pass: four quaternions transposed into x, y, z, w
+// registers, to_mat3's fast path on them (scaled_rotation_matrix's operations in its order, so the
+// same bits), and the entries transposed straight into the output. At this width the three-pass
+// form below spent more on its passes' loads and stores than on the arithmetic (Zen 5, 1 Ki mat4:
+// 2.60 against 2.04 ns with g++ -O2, 2.93 against 2.66 with clang -O2). Returns the cold-path
+// flags as palette_kernel does.
+template <palette_scale S, palette_layout L, bool Stream>
+HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse_float(const quat<float>* q, const vec3<float>* t,
+                                                                const float* uniform, const vec3<float>* axes,
+                                                                float* out, std::size_t m) noexcept {
+    static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
+    const float* qf = &q->x;
+    const float* tf = &t->x;
+    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), zero = _mm_setzero_ps();
+    const __m128 hi = _mm_set1_ps(near_unit<float>), lo = _mm_set1_ps(-near_unit<float>);
+    __m128 ok = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    for (std::size_t i = 0; i < m; i += 4) {
+        __m128 x = _mm_loadu_ps(qf + 4 * i), y = _mm_loadu_ps(qf + 4 * i + 4), z = _mm_loadu_ps(qf + 4 * i + 8),
+               w = _mm_loadu_ps(qf + 4 * i + 12);
+        _MM_TRANSPOSE4_PS(x, y, z, w);
+        const __m128 xx = _mm_mul_ps(x, x), yy = _mm_mul_ps(y, y), zz = _mm_mul_ps(z, z);
+        const __m128 n = _mm_add_ps(_mm_add_ps(_mm_add_ps(xx, yy), zz), _mm_mul_ps(w, w));  // dot(q, q)
+        const __m128 d = _mm_sub_ps(n, one);  // is_near_unit: both compares, NaN fails them
+        ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(d, hi), _mm_cmpge_ps(d, lo)));
+        const __m128 s = _mm_mul_ps(two, _mm_sub_ps(two, n));  // near_unit_two_over
+        const __m128 xy = _mm_mul_ps(x, y), xz = _mm_mul_ps(x, z), yz = _mm_mul_ps(y, z);
+        const __m128 wx = _mm_mul_ps(w, x), wy = _mm_mul_ps(w, y), wz = _mm_mul_ps(w, z);
+        __m128 e0 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(yy, zz))), e1 = _mm_mul_ps(s, _mm_add_ps(xy, wz)),
+               e2 = _mm_mul_ps(s, _mm_sub_ps(xz, wy));
+        __m128 e3 = _mm_mul_ps(s, _mm_sub_ps(xy, wz)), e4 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(xx, zz))),
+               e5 = _mm_mul_ps(s, _mm_add_ps(yz, wx));
+        __m128 e6 = _mm_mul_ps(s, _mm_add_ps(xz, wy)), e7 = _mm_mul_ps(s, _mm_sub_ps(yz, wx)),
+               e8 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(xx, yy)));
+        if constexpr (S != palette_scale::none) {  // scale_columns: entry * scale
+            __m128 s0, s1, s2;
+            if constexpr (S == palette_scale::uniform) {
+                s0 = s1 = s2 = _mm_loadu_ps(uniform + i);
+            } else {
+                const float* af = &axes->x + 3 * i;
+                split_xyz4(_mm_loadu_ps(af), _mm_loadu_ps(af + 4), _mm_loadu_ps(af + 8), s0, s1, s2);
+            }
+            e0 = _mm_mul_ps(e0, s0), e1 = _mm_mul_ps(e1, s0), e2 = _mm_mul_ps(e2, s0);
+            e3 = _mm_mul_ps(e3, s1), e4 = _mm_mul_ps(e4, s1), e5 = _mm_mul_ps(e5, s1);
+            e6 = _mm_mul_ps(e6, s2), e7 = _mm_mul_ps(e7, s2), e8 = _mm_mul_ps(e8, s2);
+        }
+        const __m128 a = _mm_loadu_ps(tf + 3 * i), b = _mm_loadu_ps(tf + 3 * i + 4), c = _mm_loadu_ps(tf + 3 * i + 8);
+        if constexpr (L == palette_layout::mat4_columns) {
+            float* o = out + 16 * i;
+            transpose_store<Stream>(e0, e1, e2, zero, o, 16);
+            transpose_store<Stream>(e3, e4, e5, zero, o + 4, 16);
+            transpose_store<Stream>(e6, e7, e8, zero, o + 8, 16);
+            // Column 3 of each matrix, (t.x, t.y, t.z, 1), from the three loads directly.
+            store_block<Stream>(o + 12, _mm_shuffle_ps(a, _mm_shuffle_ps(a, one, _MM_SHUFFLE(0, 0, 2, 2)),
+                                                       _MM_SHUFFLE(2, 0, 1, 0)));
+            store_block<Stream>(o + 28, _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 3, 3)),
+                                                       _mm_shuffle_ps(b, one, _MM_SHUFFLE(0, 0, 1, 1)),
+                                                       _MM_SHUFFLE(2, 0, 2, 0)));
+            store_block<Stream>(o + 44, _mm_shuffle_ps(b, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 0, 0)),
+                                                       _MM_SHUFFLE(2, 0, 3, 2)));
+            store_block<Stream>(o + 60, _mm_shuffle_ps(c, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 3, 3)),
+                                                       _MM_SHUFFLE(2, 0, 2, 1)));
+        } else {
+            __m128 tx, ty, tz;
+            split_xyz4(a, b, c, tx, ty, tz);
+            float* o = out + 12 * i;
+            transpose_store<Stream>(e0, e3, e6, tx, o, 12);
+            transpose_store<Stream>(e1, e4, e7, ty, o + 4, 12);
+            transpose_store<Stream>(e2, e5, e8, tz, o + 8, 12);
+        }
+    }
+    return static_cast<unsigned>(_mm_movemask_ps(ok) != 0xf);
+}
+#else
+#define HAMILTON_DETAIL_PALETTE_SSE_FLOAT 0
+#endif
+
 // Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
 // passes over the chunk: the inputs split into component arrays, to_mat3's fast path on those (a
 // unit-stride loop every compiler vectorizes), and the write-out. One loop doing all three makes
@@ -707,6 +794,14 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
             write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
         }
         return bad;
+    }
+#endif
+#if HAMILTON_DETAIL_PALETTE_SSE_FLOAT
+    if constexpr (std::is_same_v<T, float>) {
+        float* d;
+        if constexpr (L == palette_layout::mat4_columns) d = out->data;
+        else d = out;
+        return palette_sse_float<S, L, Stream>(q, t, uniform, axes, d, bulk);
     }
 #endif
     alignas(64) T qx[anim_chunk], qy[anim_chunk], qz[anim_chunk], qw[anim_chunk];
