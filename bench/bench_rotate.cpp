@@ -97,6 +97,7 @@ const comparison comparisons[] = {
     {"batch normalize", "hamilton batch normalize", "glm normalize loop", kind::kernel, 8},
     {"batch normalize SoA", "hamilton batch normalize SoA", "glm normalize loop", kind::kernel, 8},
     {"batch compose", "hamilton batch compose", "glm product loop", kind::kernel, 12},
+    {"batch compose SoA", "hamilton batch compose SoA", "glm product loop", kind::kernel, 12},
     {"batch nlerp", "hamilton batch nlerp", "glm normalize(lerp) loop", kind::kernel, 12},
     {"batch nlerp t[i]", "hamilton batch nlerp t[i]", "glm normalize(lerp) t[i] loop", kind::kernel,
      13},
@@ -462,6 +463,22 @@ void run_ops(const char* type) {
             return consume(out);
         });
         qcheck("batch compose", from_glm);
+        if (op_wanted("batch compose SoA")) {
+            std::vector<T> x(n), y(n), z(n), w(n), bx(n), by(n), bz(n), bw(n), ox(n), oy(n), oz(n), ow(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                x[i] = a[i].x; y[i] = a[i].y; z[i] = a[i].z; w[i] = a[i].w;
+                bx[i] = b[i].x; by[i] = b[i].y; bz[i] = b[i].z; bw[i] = b[i].w;
+            }
+            run("hamilton batch compose SoA", [&] {
+                compose(quat_arrays<const T>{x.data(), y.data(), z.data(), w.data()},
+                        quat_arrays<const T>{bx.data(), by.data(), bz.data(), bw.data()},
+                        quat_arrays<T>{ox.data(), oy.data(), oz.data(), ow.data()}, n);
+                Catch::Benchmark::keep_memory(ox.data());
+                return ox[n / 2] + ow[n / 2];
+            });
+            for (std::size_t i = 0; i < n; ++i) out[i] = {ox[i], oy[i], oz[i], ow[i]};
+            qcheck("batch compose SoA", from_glm);
+        }
 
         // nlerp: GLM's lerp with the same shortest-arc sign choice, then normalize
         if (!streaming) {

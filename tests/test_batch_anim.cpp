@@ -182,6 +182,13 @@ TEMPLATE_TEST_CASE("batch compose equals a[i] * b[i] bitwise", "[batch]", HAMILT
         bool ok = true;
         for (std::size_t i = 0; i < n; ++i) ok = ok && same(c[i + 1], a[i + 1] * b[i + 1]);
         CHECK(ok);
+        // The second factor in place, structure of arrays (its kernel reads the eight arrays directly).
+        soa<T> as(a), cs(b);
+        const quat_arrays<T> cv{cs.x.data() + 1, cs.y.data() + 1, cs.z.data() + 1, cs.w.data() + 1};
+        compose(quat_arrays<const T>{as.x.data() + 1, as.y.data() + 1, as.z.data() + 1, as.w.data() + 1}, cv, cv, n);
+        ok = true;
+        for (std::size_t i = 0; i < n; ++i) ok = ok && same(cs[i + 1], a[i + 1] * b[i + 1]);
+        CHECK(ok);
     }
 }
 

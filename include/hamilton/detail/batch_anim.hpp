@@ -510,10 +510,61 @@ void run_nlerp_soa(const soa_arrays<T>& arr, const T* t, std::size_t n) noexcept
     }
 }
 
+// compose's structure-of-arrays form on the arrays themselves: operator*'s expressions on vectors
+// of the widest width loaded straight from the eight arrays (the same bits and contraction as the
+// single product), every load of a pass before its stores, so in place works. Gathering chunks into
+// quaternions and scattering them back, as before, made it slower than the array-of-structs form
+// and than GLM's loop (g++ -O2 float, 1 Ki: 2.99 ns a product against 1.17 for AoS). The rest, and
+// every element without GNU vectors, one product at a time (its inputs read before its outputs).
+#if HAMILTON_DETAIL_NLERP_LANES
+template <class T>
+HAMILTON_DETAIL_ANIM_NOINLINE std::size_t compose_soa_block(const soa_arrays<T>& arr, std::size_t n) noexcept {
+    using v4 = typename lanes<T, soa_vector_bytes>::v4;
+    constexpr std::size_t step = lanes<T, soa_vector_bytes>::count;
+    const T *ax = arr.a.x, *ay = arr.a.y, *az = arr.a.z, *aw = arr.a.w;  // locals: the stores below are
+    const T *bx = arr.b.x, *by = arr.b.y, *bz = arr.b.z, *bw = arr.b.w;  // memcpy, which may alias arr
+    T *ox = arr.out.x, *oy = arr.out.y, *oz = arr.out.z, *ow = arr.out.w;
+    const std::size_t bulk = n - n % step;
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 px, py, pz, pw, qx, qy, qz, qw;
+        std::memcpy(&px, ax + i, sizeof px), std::memcpy(&py, ay + i, sizeof py);
+        std::memcpy(&pz, az + i, sizeof pz), std::memcpy(&pw, aw + i, sizeof pw);
+        std::memcpy(&qx, bx + i, sizeof qx), std::memcpy(&qy, by + i, sizeof qy);
+        std::memcpy(&qz, bz + i, sizeof qz), std::memcpy(&qw, bw + i, sizeof qw);
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+        // In registers: g++ otherwise folds each load into the four FMAs that use it, and those 16
+        // loads of 64 bytes, issued after the previous pass's stores, took it from 0.24 to 0.57 ns a
+        // product with AVX-512 (arrays 4 KiB + 16 bytes apart, as std::vector allocates them).
+        __asm__("" : "+v"(px), "+v"(py), "+v"(pz), "+v"(pw), "+v"(qx), "+v"(qy), "+v"(qz), "+v"(qw));
+#endif
+        const v4 rw = pw * qw - px * qx - py * qy - pz * qz;
+        const v4 rx = pw * qx + px * qw + py * qz - pz * qy;
+        const v4 ry = pw * qy + py * qw + pz * qx - px * qz;
+        const v4 rz = pw * qz + pz * qw + px * qy - py * qx;
+        std::memcpy(ox + i, &rx, sizeof rx), std::memcpy(oy + i, &ry, sizeof ry);
+        std::memcpy(oz + i, &rz, sizeof rz), std::memcpy(ow + i, &rw, sizeof rw);
+    }
+    return bulk;
+}
+#endif
+template <class T>
+void compose_soa(const soa_arrays<T>& arr, std::size_t n) noexcept {
+    std::size_t i = 0;
+#if HAMILTON_DETAIL_NLERP_LANES
+    if constexpr (fp_format<T> == 1 || fp_format<T> == 2) i = compose_soa_block(arr, n);
+#endif
+    for (; i < n; ++i) {
+        const quat<T> r = quat<T>{arr.a.x[i], arr.a.y[i], arr.a.z[i], arr.a.w[i]} *
+                          quat<T>{arr.b.x[i], arr.b.y[i], arr.b.z[i], arr.b.w[i]};
+        arr.out.x[i] = r.x, arr.out.y[i] = r.y, arr.out.z[i] = r.z, arr.out.w[i] = r.w;
+    }
+}
+
 template <quat_op Op, std::size_t TS, class T, class Arrays>
 void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     constexpr bool soa = std::is_same_v<Arrays, soa_arrays<T>>;
     if constexpr (soa && Op == quat_op::nlerp && nlerp_soa_lanes<T>) return run_nlerp_soa<TS>(arr, t, n);
+    if constexpr (soa && Op == quat_op::compose) return compose_soa(arr, n);
     constexpr bool binary = Op != quat_op::normalize;
     if constexpr (soa && Op == quat_op::normalize) {
         (void)t;
