@@ -29,6 +29,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -357,6 +358,24 @@ std::string copy_name(int half_t) {
 }
 
 template <class T>
+struct soa_operands {
+    std::vector<T> ax, ay, az, aw, bx, by, bz, bw, ox, oy, oz, ow;
+    soa_operands(const std::vector<quat<T>>& qa, const std::vector<quat<T>>& qb) {
+        for (auto* v : {&ax, &ay, &az, &aw, &bx, &by, &bz, &bw, &ox, &oy, &oz, &ow}) v->resize(qa.size());
+        for (std::size_t i = 0; i < qa.size(); ++i) {
+            ax[i] = qa[i].x; ay[i] = qa[i].y; az[i] = qa[i].z; aw[i] = qa[i].w;
+            bx[i] = qb[i].x; by[i] = qb[i].y; bz[i] = qb[i].z; bw[i] = qb[i].w;
+        }
+    }
+    quat_arrays<const T> a() const { return {ax.data(), ay.data(), az.data(), aw.data()}; }
+    quat_arrays<const T> b() const { return {bx.data(), by.data(), bz.data(), bw.data()}; }
+    quat_arrays<T> out() { return {ox.data(), oy.data(), oz.data(), ow.data()}; }
+    void copy_out(std::vector<quat<T>>& q) const {
+        for (std::size_t i = 0; i < q.size(); ++i) q[i] = {ox[i], oy[i], oz[i], ow[i]};
+    }
+};
+
+template <class T>
 void run_ops(const char* type) {
     using gquat = glm::qua<T, glm::defaultp>;
     using gvec3 = glm::vec<3, T, glm::defaultp>;
@@ -463,20 +482,16 @@ void run_ops(const char* type) {
             return consume(out);
         });
         qcheck("batch compose", from_glm);
-        if (op_wanted("batch compose SoA")) {
-            std::vector<T> x(n), y(n), z(n), w(n), bx(n), by(n), bz(n), bw(n), ox(n), oy(n), oz(n), ow(n);
-            for (std::size_t i = 0; i < n; ++i) {
-                x[i] = a[i].x; y[i] = a[i].y; z[i] = a[i].z; w[i] = a[i].w;
-                bx[i] = b[i].x; by[i] = b[i].y; bz[i] = b[i].z; bw[i] = b[i].w;
-            }
+        // a and b as structure-of-arrays inputs, and an output of that shape, for the SoA kernels' rows.
+        std::optional<soa_operands<T>> so;
+        if (op_wanted("batch compose SoA") || op_wanted("batch nlerp SoA")) so.emplace(a, b);
+        if (so) {
             run("hamilton batch compose SoA", [&] {
-                compose(quat_arrays<const T>{x.data(), y.data(), z.data(), w.data()},
-                        quat_arrays<const T>{bx.data(), by.data(), bz.data(), bw.data()},
-                        quat_arrays<T>{ox.data(), oy.data(), oz.data(), ow.data()}, n);
-                Catch::Benchmark::keep_memory(ox.data());
-                return ox[n / 2] + ow[n / 2];
+                compose(so->a(), so->b(), so->out(), n);
+                Catch::Benchmark::keep_memory(so->ox.data());
+                return so->ox[n / 2] + so->ow[n / 2];
             });
-            for (std::size_t i = 0; i < n; ++i) out[i] = {ox[i], oy[i], oz[i], ow[i]};
+            so->copy_out(out);
             qcheck("batch compose SoA", from_glm);
         }
 
@@ -496,20 +511,13 @@ void run_ops(const char* type) {
             return consume(out);
         });
         qcheck("batch nlerp", from_glm);
-        {
-            std::vector<T> x(n), y(n), z(n), w(n), bx(n), by(n), bz(n), bw(n), ox(n), oy(n), oz(n), ow(n);
-            for (std::size_t i = 0; i < n; ++i) {
-                x[i] = a[i].x; y[i] = a[i].y; z[i] = a[i].z; w[i] = a[i].w;
-                bx[i] = b[i].x; by[i] = b[i].y; bz[i] = b[i].z; bw[i] = b[i].w;
-            }
+        if (so) {
             run("hamilton batch nlerp SoA", [&] {
-                nlerp(quat_arrays<const T>{x.data(), y.data(), z.data(), w.data()},
-                      quat_arrays<const T>{bx.data(), by.data(), bz.data(), bw.data()}, t,
-                      quat_arrays<T>{ox.data(), oy.data(), oz.data(), ow.data()}, n);
-                Catch::Benchmark::keep_memory(ox.data());
-                return ox[n / 2] + ow[n / 2];
+                nlerp(so->a(), so->b(), t, so->out(), n);
+                Catch::Benchmark::keep_memory(so->ox.data());
+                return so->ox[n / 2] + so->ow[n / 2];
             });
-            for (std::size_t i = 0; i < n; ++i) out[i] = {ox[i], oy[i], oz[i], ow[i]};
+            so->copy_out(out);
             qcheck("batch nlerp SoA", from_glm);
         }
         run("glm normalize(lerp) t[i] loop", [&] {
