@@ -531,12 +531,10 @@ HAMILTON_DETAIL_ANIM_NOINLINE std::size_t compose_soa_block(const soa_arrays<T>&
         std::memcpy(&pz, az + i, sizeof pz), std::memcpy(&pw, aw + i, sizeof pw);
         std::memcpy(&qx, bx + i, sizeof qx), std::memcpy(&qy, by + i, sizeof qy);
         std::memcpy(&qz, bz + i, sizeof qz), std::memcpy(&qw, bw + i, sizeof qw);
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-        // In registers: g++ otherwise folds each load into the four FMAs that use it, and those 16
-        // loads of 64 bytes, issued after the previous pass's stores, took it from 0.24 to 0.57 ns a
-        // product with AVX-512 (arrays 4 KiB + 16 bytes apart, as std::vector allocates them).
-        __asm__("" : "+v"(px), "+v"(py), "+v"(pz), "+v"(pw), "+v"(qx), "+v"(qy), "+v"(qz), "+v"(qw));
-#endif
+        // Pinned (as the pairs SoA kernel's): g++ otherwise folds each load into the four FMAs that use
+        // it, and those 16 loads of 64 bytes took it from 0.24 to 0.57 ns a product with AVX-512.
+        HAMILTON_DETAIL_PIN(px); HAMILTON_DETAIL_PIN(py); HAMILTON_DETAIL_PIN(pz); HAMILTON_DETAIL_PIN(pw);
+        HAMILTON_DETAIL_PIN(qx); HAMILTON_DETAIL_PIN(qy); HAMILTON_DETAIL_PIN(qz); HAMILTON_DETAIL_PIN(qw);
         const v4 rw = pw * qw - px * qx - py * qy - pz * qz;
         const v4 rx = pw * qx + px * qw + py * qz - pz * qy;
         const v4 ry = pw * qy + py * qw + pz * qx - px * qz;

@@ -275,6 +275,9 @@ HAMILTON_DETAIL_INLINE void load_groups(const Q* q, V& x, V& y, V& z, V& w) noex
     V r0, r1, r2, r3;
     std::memcpy(&r0, q, sizeof r0), std::memcpy(&r1, q + per, sizeof r1);
     std::memcpy(&r2, q + 2 * per, sizeof r2), std::memcpy(&r3, q + 3 * per, sizeof r3);
+    // Pinned: g++ otherwise folds each load into both unpacks that read it (batch compose, g++ -O3
+    // -march=native, 1 Ki: 0.26-0.37 ns a product unpinned, 0.23 pinned).
+    HAMILTON_DETAIL_PIN(r0); HAMILTON_DETAIL_PIN(r1); HAMILTON_DETAIL_PIN(r2); HAMILTON_DETAIL_PIN(r3);
     transpose_groups(r0, r1, r2, r3, x, y, z, w);
 }
 template <class V, class Q>
