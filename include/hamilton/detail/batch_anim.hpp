@@ -327,6 +327,19 @@ HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const
 #if HAMILTON_DETAIL_NLERP_LANES
 #endif
 
+#if HAMILTON_DETAIL_NLERP_LANES
+// operator*'s statements on x, y, z, w vectors (the same bits, and the same contraction as the single
+// product's), for both compose kernels.
+template <class V>
+HAMILTON_DETAIL_INLINE void product_terms(const V& px, const V& py, const V& pz, const V& pw, const V& qx, const V& qy,
+                                          const V& qz, const V& qw, V& rx, V& ry, V& rz, V& rw) noexcept {
+    rw = pw * qw - px * qx - py * qy - pz * qz;
+    rx = pw * qx + px * qw + py * qz - pz * qy;
+    ry = pw * qy + py * qw + pz * qx - px * qz;
+    rz = pw * qz + pz * qw + px * qy - py * qx;
+}
+#endif
+
 // compose's kernel for float on x86 in the widest vectors: four vectors of quaternions transposed
 // in groups of four lanes (load_groups: 8 in-lane shuffles), operator*'s expressions on the
 // x, y, z, w vectors (the same bits, and the same contraction as the single product's statements),
@@ -343,10 +356,8 @@ HAMILTON_DETAIL_INLINE void compose_block(const quat<T>* a, const quat<T>* b, qu
         v4 px, py, pz, pw, qx, qy, qz, qw;
         load_groups(a + i, px, py, pz, pw);
         load_groups(b + i, qx, qy, qz, qw);
-        const v4 rw = pw * qw - px * qx - py * qy - pz * qz;
-        const v4 rx = pw * qx + px * qw + py * qz - pz * qy;
-        const v4 ry = pw * qy + py * qw + pz * qx - px * qz;
-        const v4 rz = pw * qz + pz * qw + px * qy - py * qx;
+        v4 rx, ry, rz, rw;
+        product_terms(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
         store_groups(out + i, rx, ry, rz, rw);
     }
 }
@@ -535,10 +546,8 @@ HAMILTON_DETAIL_ANIM_NOINLINE std::size_t compose_soa_block(const soa_arrays<T>&
         // it, and those 16 loads of 64 bytes took it from 0.24 to 0.57 ns a product with AVX-512.
         HAMILTON_DETAIL_PIN(px); HAMILTON_DETAIL_PIN(py); HAMILTON_DETAIL_PIN(pz); HAMILTON_DETAIL_PIN(pw);
         HAMILTON_DETAIL_PIN(qx); HAMILTON_DETAIL_PIN(qy); HAMILTON_DETAIL_PIN(qz); HAMILTON_DETAIL_PIN(qw);
-        const v4 rw = pw * qw - px * qx - py * qy - pz * qz;
-        const v4 rx = pw * qx + px * qw + py * qz - pz * qy;
-        const v4 ry = pw * qy + py * qw + pz * qx - px * qz;
-        const v4 rz = pw * qz + pz * qw + px * qy - py * qx;
+        v4 rx, ry, rz, rw;
+        product_terms(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
         std::memcpy(ox + i, &rx, sizeof rx), std::memcpy(oy + i, &ry, sizeof ry);
         std::memcpy(oz + i, &rz, sizeof rz), std::memcpy(ow + i, &rw, sizeof rw);
     }

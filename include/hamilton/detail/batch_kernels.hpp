@@ -289,6 +289,20 @@ HAMILTON_DETAIL_INLINE void store_groups(Q* out, const V& x, const V& y, const V
     std::memcpy(static_cast<void*>(out + 2 * per), &r2, sizeof r2);
     std::memcpy(static_cast<void*>(out + 3 * per), &r3, sizeof r3);
 }
+// One pass of the array-of-structs pairs kernels: the quaternions by load_groups and the 3 N floats
+// of their N points as three vectors; and the three result vectors back (every load before any store).
+template <class V, class Q>
+HAMILTON_DETAIL_INLINE void load_pairs(const Q* q, const float* src, V& x, V& y, V& z, V& w, V& a0, V& a1,
+                                       V& a2) noexcept {
+    constexpr std::size_t n = sizeof(V) / sizeof(float);
+    load_groups(q, x, y, z, w);
+    std::memcpy(&a0, src, sizeof a0), std::memcpy(&a1, src + n, sizeof a1), std::memcpy(&a2, src + 2 * n, sizeof a2);
+}
+template <class V>
+HAMILTON_DETAIL_INLINE void store_three(float* dst, const V& o0, const V& o1, const V& o2) noexcept {
+    constexpr std::size_t n = sizeof(V) / sizeof(float);
+    std::memcpy(dst, &o0, sizeof o0), std::memcpy(dst + n, &o1, sizeof o1), std::memcpy(dst + 2 * n, &o2, sizeof o2);
+}
 // A vector of one value per quaternion (a weight) in transpose_groups' column order.
 template <class V>
 HAMILTON_DETAIL_INLINE V in_group_order(const V& v) noexcept {
@@ -304,11 +318,8 @@ HAMILTON_DETAIL_INLINE V in_group_order(const V& v) noexcept {
 HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
     typedef float v4 __attribute__((vector_size(16)));
-    v4 x, y, z, w, a0, a1, a2;
-    load_groups(q, x, y, z, w);
-    std::memcpy(&a0, src, sizeof a0);  // x0 y0 z0 x1
-    std::memcpy(&a1, src + 4, sizeof a1);  // y1 z1 x2 y2
-    std::memcpy(&a2, src + 8, sizeof a2);  // z2 x3 y3 z3
+    v4 x, y, z, w, a0, a1, a2;  // a0 = x0 y0 z0 x1, a1 = y1 z1 x2 y2, a2 = z2 x3 y3 z3
+    load_pairs(q, src, x, y, z, w, a0, a1, a2);
     const v4 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
     const v4 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
     const v4 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
@@ -319,9 +330,7 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, 
     const v4 o0 = __builtin_shufflevector(lo, rz, 0, 1, 4, 2);
     const v4 o1 = __builtin_shufflevector(__builtin_shufflevector(lo, rz, 3, 5, 3, 5), hi, 0, 1, 4, 5);
     const v4 o2 = __builtin_shufflevector(__builtin_shufflevector(rz, hi, 2, 6, 7, 3), rz, 0, 1, 2, 7);
-    std::memcpy(dst, &o0, sizeof o0);
-    std::memcpy(dst + 4, &o1, sizeof o1);
-    std::memcpy(dst + 8, &o2, sizeof o2);
+    store_three(dst, o0, o1, o2);
 }
 #endif
 // Sixteen float pairs in AVX-512 lanes (g++'s and clang's own loops: 0.35 ns a pair, this 0.32): the
@@ -342,10 +351,7 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_sixteen_pairs(const quat<float>* 
     static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
     typedef float v16 __attribute__((vector_size(64)));
     v16 x, y, z, w, a0, a1, a2;
-    load_groups(q, x, y, z, w);
-    std::memcpy(&a0, src, sizeof a0);
-    std::memcpy(&a1, src + 16, sizeof a1);
-    std::memcpy(&a2, src + 32, sizeof a2);
+    load_pairs(q, src, x, y, z, w, a0, a1, a2);
     // Lane 4 g + j holds point e = 4 j + g; component c is float 3 e + c of a0 a1 a2: the inner
     // permute takes the floats below 32 (a0, a1), the outer one the rest from a2 (index 16 + k is
     // a2[k]); the outputs are the inverse (float k of o0 o1 o2 from lane 4 (e % 4) + e / 4, e = k / 3).
@@ -363,9 +369,7 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_sixteen_pairs(const quat<float>* 
         0, 21, 2, 3, 25, 5, 6, 29, 8, 9, 18, 11, 12, 22, 14, 15);
     const v16 o2 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 14, 30, 0, 3, 19, 0, 7, 23, 0, 11, 27, 0, 15, 31, 0), rz,
         26, 1, 2, 30, 4, 5, 19, 7, 8, 23, 10, 11, 27, 13, 14, 31);
-    std::memcpy(dst, &o0, sizeof o0);
-    std::memcpy(dst + 16, &o1, sizeof o1);
-    std::memcpy(dst + 32, &o2, sizeof o2);
+    store_three(dst, o0, o1, o2);
 }
 #endif
 // The leading pairs that the lane kernels take (float: all but the last n % 4 or n % 16); returns how many.
