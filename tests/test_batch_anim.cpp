@@ -239,63 +239,66 @@ TEMPLATE_TEST_CASE("skinning palettes equal to_mat4(q[i], t[i]) and to_mat3 with
                    "[batch]", HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     rng g(604);
-    for (std::size_t n : sizes) {
-        INFO("n = " << n);
-        const std::vector<quat<T>> q = inputs<T>(g, n);
-        std::vector<vec3<T>> t(n), s3(n);
-        std::vector<T> s1(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            t[i] = random_vec3<T>(g, T(50));
-            s3[i] = random_vec3<T>(g, T(2));
-            s1[i] = uniform<T>(g, T(0.1), T(3));
-        }
-        // want(i) = the scaled matrix and translation, from the single-element functions.
-        auto check = [&](const char* what, auto&& batch_m4, auto&& batch_rows, auto&& scale_of) {
-            INFO(what);
-            std::vector<mat4<T>> m4(n + 1);
-            std::vector<T> rows(12 * n + 1, T(7));
-            batch_m4(m4.data());
-            batch_rows(rows.data());
-            CHECK(rows[12 * n] == T(7));  // nothing written past the end
+    // Mixed input (nearly every chunk of 64 has a far or hostile element, so takes to_mat3 per
+    // element) and clean unit input (every full chunk on the vector kernel).
+    for (const bool clean : {false, true})
+        for (std::size_t n : sizes) {
+            INFO("n = " << n << (clean ? ", clean input" : ", mixed input"));
+            const std::vector<quat<T>> q = clean ? random_units<T>(g, n) : inputs<T>(g, n);
+            std::vector<vec3<T>> t(n), s3(n);
+            std::vector<T> s1(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                t[i] = random_vec3<T>(g, T(50));
+                s3[i] = random_vec3<T>(g, T(2));
+                s1[i] = uniform<T>(g, T(0.1), T(3));
+            }
+            // want(i) = the scaled matrix and translation, from the single-element functions.
+            auto check = [&](const char* what, auto&& batch_m4, auto&& batch_rows, auto&& scale_of) {
+                INFO(what);
+                std::vector<mat4<T>> m4(n + 1);
+                std::vector<T> rows(12 * n + 1, T(7));
+                batch_m4(m4.data());
+                batch_rows(rows.data());
+                CHECK(rows[12 * n] == T(7));  // nothing written past the end
+                bool ok = true;
+                for (std::size_t i = 0; i < n; ++i) {
+                    mat3<T> m = to_mat3(q[i]);
+                    const vec3<T> s = scale_of(i);
+                    for (std::size_t c = 0; c < 3; ++c)
+                        for (std::size_t r = 0; r < 3; ++r) m(r, c) = m(r, c) * (c == 0 ? s.x : c == 1 ? s.y : s.z);
+                    const mat4<T> want(m, t[i]);
+                    const long double mag = std::max({(long double)s.x, (long double)s.y, (long double)s.z, 1.0L}) *
+                                            std::max((long double)length(t[i]), 1.0L);
+                    for (std::size_t r = 0; r < 4; ++r)
+                        for (std::size_t c = 0; c < 4; ++c) {
+                            ok = ok && same_value(m4[i](r, c), want(r, c), mag);
+                            if (r < 3) ok = ok && same_value(rows[12 * i + 4 * r + c], want(r, c), mag);
+                        }
+                }
+                CHECK(ok);
+                CHECK(m4[n] == mat4<T>{});  // nothing written past the end
+            };
+            check(
+                "no scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), out, n); },
+                [&](T* out) { to_rows3x4(q.data(), t.data(), out, n); }, [](std::size_t) { return vec3<T>{1, 1, 1}; });
+            check(
+                "uniform scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s1.data(), out, n); },
+                [&](T* out) { to_rows3x4(q.data(), t.data(), s1.data(), out, n); },
+                [&](std::size_t i) { return vec3<T>{s1[i], s1[i], s1[i]}; });
+            check(
+                "per-axis scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s3.data(), out, n); },
+                [&](T* out) { to_rows3x4(q.data(), t.data(), s3.data(), out, n); }, [&](std::size_t i) { return s3[i]; });
+            // Without scale the palette is exactly to_mat4(q, t).
+            std::vector<mat4<T>> m4(n);
+            to_mat4(q.data(), t.data(), m4.data(), n);
             bool ok = true;
             for (std::size_t i = 0; i < n; ++i) {
-                mat3<T> m = to_mat3(q[i]);
-                const vec3<T> s = scale_of(i);
-                for (std::size_t c = 0; c < 3; ++c)
-                    for (std::size_t r = 0; r < 3; ++r) m(r, c) = m(r, c) * (c == 0 ? s.x : c == 1 ? s.y : s.z);
-                const mat4<T> want(m, t[i]);
-                const long double mag = std::max({(long double)s.x, (long double)s.y, (long double)s.z, 1.0L}) *
-                                        std::max((long double)length(t[i]), 1.0L);
-                for (std::size_t r = 0; r < 4; ++r)
-                    for (std::size_t c = 0; c < 4; ++c) {
-                        ok = ok && same_value(m4[i](r, c), want(r, c), mag);
-                        if (r < 3) ok = ok && same_value(rows[12 * i + 4 * r + c], want(r, c), mag);
-                    }
+                const mat4<T> want = to_mat4(q[i], t[i]);
+                for (std::size_t k = 0; k < 16; ++k)
+                    ok = ok && same_value(m4[i].data[k], want.data[k], std::max((long double)length(t[i]), 1.0L));
             }
             CHECK(ok);
-            CHECK(m4[n] == mat4<T>{});  // nothing written past the end
-        };
-        check(
-            "no scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), out, n); },
-            [&](T* out) { to_rows3x4(q.data(), t.data(), out, n); }, [](std::size_t) { return vec3<T>{1, 1, 1}; });
-        check(
-            "uniform scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s1.data(), out, n); },
-            [&](T* out) { to_rows3x4(q.data(), t.data(), s1.data(), out, n); },
-            [&](std::size_t i) { return vec3<T>{s1[i], s1[i], s1[i]}; });
-        check(
-            "per-axis scale", [&](mat4<T>* out) { to_mat4(q.data(), t.data(), s3.data(), out, n); },
-            [&](T* out) { to_rows3x4(q.data(), t.data(), s3.data(), out, n); }, [&](std::size_t i) { return s3[i]; });
-        // Without scale the palette is exactly to_mat4(q, t).
-        std::vector<mat4<T>> m4(n);
-        to_mat4(q.data(), t.data(), m4.data(), n);
-        bool ok = true;
-        for (std::size_t i = 0; i < n; ++i) {
-            const mat4<T> want = to_mat4(q[i], t[i]);
-            for (std::size_t k = 0; k < 16; ++k)
-                ok = ok && same_value(m4[i].data[k], want.data[k], std::max((long double)length(t[i]), 1.0L));
         }
-        CHECK(ok);
-    }
 }
 
 // An output larger than detail::palette_stream_bytes takes the non-temporal stores (x86): the same
@@ -305,28 +308,31 @@ TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i],
     using T = TestType;
     rng g(606);
     const std::size_t n = hamilton::detail::palette_stream_bytes / (12 * sizeof(T)) + 33;
-    const std::vector<quat<T>> q = inputs<T>(g, n);
-    std::vector<vec3<T>> t(n);
-    for (std::size_t i = 0; i < n; ++i) t[i] = random_vec3<T>(g, T(50));
-    std::vector<mat4<T>> m4(n + 1);
-    std::vector<T> rows(12 * n + 8, T(7));
-    for (std::size_t offset : {std::size_t(0), std::size_t(1)}) {
-        INFO("offset " << offset);
-        to_mat4(q.data(), t.data(), m4.data() + offset, n - offset);
-        to_rows3x4(q.data(), t.data(), rows.data() + offset, n - offset);
-        bool ok = true;
-        for (std::size_t i = 0; i + offset < n; ++i) {
-            const mat4<T> want = to_mat4(q[i], t[i]);
-            const long double mag = std::max((long double)length(t[i]), 1.0L);
-            for (std::size_t r = 0; r < 4; ++r)
-                for (std::size_t c = 0; c < 4; ++c) {
-                    ok = ok && same_value(m4[i + offset](r, c), want(r, c), mag);
-                    if (r < 3) ok = ok && same_value(rows[offset + 12 * i + 4 * r + c], want(r, c), mag);
-                }
+    for (const bool clean : {false, true}) {
+        INFO((clean ? "clean input (every chunk on the streaming kernel)" : "mixed input"));
+        const std::vector<quat<T>> q = clean ? random_units<T>(g, n) : inputs<T>(g, n);
+        std::vector<vec3<T>> t(n);
+        for (std::size_t i = 0; i < n; ++i) t[i] = random_vec3<T>(g, T(50));
+        std::vector<mat4<T>> m4(n + 1);
+        std::vector<T> rows(12 * n + 8, T(7));
+        for (std::size_t offset : {std::size_t(0), std::size_t(1)}) {
+            INFO("offset " << offset);
+            to_mat4(q.data(), t.data(), m4.data() + offset, n - offset);
+            to_rows3x4(q.data(), t.data(), rows.data() + offset, n - offset);
+            bool ok = true;
+            for (std::size_t i = 0; i + offset < n; ++i) {
+                const mat4<T> want = to_mat4(q[i], t[i]);
+                const long double mag = std::max((long double)length(t[i]), 1.0L);
+                for (std::size_t r = 0; r < 4; ++r)
+                    for (std::size_t c = 0; c < 4; ++c) {
+                        ok = ok && same_value(m4[i + offset](r, c), want(r, c), mag);
+                        if (r < 3) ok = ok && same_value(rows[offset + 12 * i + 4 * r + c], want(r, c), mag);
+                    }
+            }
+            CHECK(ok);
         }
-        CHECK(ok);
+        CHECK(rows[12 * n] == T(7));
     }
-    CHECK(rows[12 * n] == T(7));
 }
 
 TEMPLATE_TEST_CASE("batch rotate of pairs in the structure-of-arrays layout equals rotate(q[i], v[i]) bitwise",
