@@ -108,6 +108,48 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
     CHECK(hamilton::test::is_nan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));
 }
 
+TEMPLATE_TEST_CASE("to_mat3's vector-lane form gives the scalar form's bits; near-unit boundary and far q included",
+                   "[matrix][to_mat3]", HAMILTON_REAL_TYPES) {
+    // float takes to_mat3_lanes where GNU vectors and SSE are there; the scalar form is the same
+    // expressions one entry at a time, and is what constant evaluation runs. Without contraction or
+    // fast math the two must agree bit for bit, so one wrong lane, sign or operand order fails here.
+    using T = TestType;
+    const auto scalar_form = [](const quat<T>& q) { return detail::to_mat3_scalar(q); };
+    const auto agree = [](const mat3<T>& a, const mat3<T>& b) {
+        if (!HAMILTON_TEST_FMA && !HAMILTON_TEST_FAST_MATH)
+            return std::memcmp(a.data, b.data, sizeof a.data) == 0;
+        return error_ulps(a, mat3l(b)) <= ulps::arithmetic;
+    };
+    rng g(34);
+    int bad = 0, bad4 = 0;
+    for (int k = 0; k < 4000; ++k) {
+        quat<T> q = random_unit<T>(g);
+        // Every fourth q off unit: inside near_unit (the fast path) or just outside (the far path).
+        if (k % 4 == 1) q = q * (T(1) + detail::near_unit<T> / T(4));
+        if (k % 4 == 2) q = q * (T(1) + T(2) * detail::near_unit<T>);
+        if (k % 4 == 3) q = q * T(-3);
+        bad += agree(to_mat3(q), scalar_form(q)) ? 0 : 1;
+        // to_mat4 builds its columns from the same lanes: the rotation block, the zeros of row 3
+        // (+0, as mat4's constructor writes them) and the translation column.
+        const vec3<T> t{T(k), T(-0.5), T(1e3)};
+        const mat4<T> m4 = to_mat4(q, t), want4(scalar_form(q), t);
+        bool same4 = agree(m4.linear(), want4.linear());
+        for (std::size_t i = 3; i < 16; i += 4) same4 = same4 && std::memcmp(&m4.data[i], &want4.data[i], sizeof(T)) == 0;
+        same4 = same4 && std::memcmp(m4.data + 12, want4.data + 12, 4 * sizeof(T)) == 0;
+        bad4 += same4 ? 0 : 1;
+    }
+    CHECK(bad == 0);
+    CHECK(bad4 == 0);
+    // Constant evaluation runs the scalar form: a near-unit q and a far one.
+    constexpr quat<T> c1{T(0.48), T(0.6), T(0), T(-0.64)}, c2{T(0.25), T(-0.5), T(0.5), T(0.625)};
+    constexpr mat3<T> m1 = to_mat3(c1), m2 = to_mat3(c2);
+    const auto at_run_time = [](const quat<T>& c) {
+        return to_mat3(quat<T>{opaque(c.x), opaque(c.y), opaque(c.z), opaque(c.w)});
+    };
+    CHECK(agree(at_run_time(c1), m1));
+    CHECK(agree(at_run_time(c2), m2));
+}
+
 TEMPLATE_TEST_CASE("to_mat3 of a drifted q is still a rotation; GLM mat3_cast of it is not",
                    "[matrix][to_mat3][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;

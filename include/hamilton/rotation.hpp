@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "detail/fp.hpp"
 #include "detail/traits.hpp"
@@ -71,18 +72,18 @@ constexpr vec3<T> rotate_about(const quat<T>& unit_q, const vec3<T>& center, con
 /// q / |q|; a zero, infinite or NaN quaternion gives an all-NaN matrix.
 template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
-    // The common case, |q|² within near_unit of 1: no division. Otherwise the scale comes from out
-    // of line (one call, two T in registers), and the matrix is built here with each product scaled.
-    const T n = length_squared(q);
-    if (detail::is_near_unit(n)) return detail::scaled_rotation_matrix(q, detail::near_unit_two_over(n));
-    const detail::rotation_scale<T> r = detail::to_mat3_scale(q);
-    return detail::rotation_matrix(q * r.k, r.s);
+    // The common case, |q|² within near_unit of 1: no division; in vector lanes where they pay.
+#if HAMILTON_DETAIL_MAT3_LANES
+    if constexpr (detail::mat3_lanes_for<T>)
+        if (!__builtin_is_constant_evaluated()) return detail::to_mat3_lanes(q);
+#endif
+    return detail::to_mat3_scalar(q);
 }
 
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
 template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
-    return mat4<T>(to_mat3(q), translation);
+    return mat4<T>(to_mat3(q), translation);  // to_mat3's bits, in every build
 }
 
 /// The rotation by `angle` radians about the unit vector `axis`; what to_axis_angle() returns.

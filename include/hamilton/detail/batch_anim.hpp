@@ -772,7 +772,7 @@ HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse_float(const quat<float
                w = _mm_loadu_ps(qf + 4 * i + 12);
         _MM_TRANSPOSE4_PS(x, y, z, w);
         const __m128 xx = _mm_mul_ps(x, x), yy = _mm_mul_ps(y, y), zz = _mm_mul_ps(z, z);
-        const __m128 n = _mm_add_ps(_mm_add_ps(_mm_add_ps(xx, yy), zz), _mm_mul_ps(w, w));  // dot(q, q)
+        const __m128 n = _mm_add_ps(_mm_add_ps(xx, yy), _mm_add_ps(zz, _mm_mul_ps(w, w)));  // rotation_norm
         const __m128 d = _mm_sub_ps(n, one);  // is_near_unit: both compares, NaN fails them
         ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(d, hi), _mm_cmpge_ps(d, lo)));
         const __m128 s = _mm_mul_ps(two, _mm_sub_ps(two, n));  // near_unit_two_over
@@ -845,7 +845,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
         unsigned bad = 0;
         for (std::size_t i = 0; i < bulk; ++i) {
             const quat<T> e = load(q, i);
-            const T n = length_squared(e);
+            const T n = rotation_norm(e);
             bad |= static_cast<unsigned>(!is_near_unit(n));
             mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
             scale_columns<S>(r, uniform, axes, i);
@@ -874,7 +874,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     alignas(64) T f[anim_chunk];
     for (std::size_t i = 0; i < bulk; ++i) {
         const quat<T> e{qx[i], qy[i], qz[i], qw[i]};
-        const T n = length_squared(e);  // to_mat3's fast path
+        const T n = rotation_norm(e);  // to_mat3's fast path
         f[i] = not_near_unit_flag(n);
         mat3<T> r = scaled_rotation_matrix(e, near_unit_two_over(n));
         if constexpr (S == palette_scale::uniform) scale_columns(r, uniform[i], uniform[i], uniform[i]);

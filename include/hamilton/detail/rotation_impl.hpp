@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <limits>
 #include <optional>
@@ -52,6 +53,14 @@ constexpr mat3<T> scaled_rotation_matrix(const quat<T>& q, T s) noexcept {
             vec3<T>{s * (xz + wy), s * (yz - wx), T(1) - s * (xx + yy)}};  // column 2: image of z
 }
 
+// |q|² as to_mat3's fast path sums it, (x² + y²) + (z² + w²): the order the lane form below gets
+// from one vector product and two adds. Every path that must give to_mat3's bits (the scalar form,
+// the palettes) sums it so.
+template <class T>
+constexpr T rotation_norm(const quat<T>& q) noexcept {
+    return (q.x * q.x + q.y * q.y) + (q.z * q.z + q.w * q.w);
+}
+
 // The rotation matrix of q with s = 2 / |q|² given, each product scaled (the cold path's formula,
 // whose rounding the accuracy bounds of far-from-unit q were measured with). NaN s: all NaN.
 template <class T>
@@ -86,6 +95,78 @@ HAMILTON_DETAIL_COLD constexpr rotation_scale<T> to_mat3_scale(const quat<T>& q)
     const T nk = length_squared(scaled(q, k));
     return {k, (is_zero(nk) || is_inf(nk)) ? quiet_nan<T>() : T(2) / nk};
 }
+// to_mat3 of a q whose |q|² is not near 1: the scale from out of line (one call, two T in
+// registers), the matrix built here with each product scaled.
+template <class T>
+HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_far(const quat<T>& q) noexcept {
+    const rotation_scale<T> r = to_mat3_scale(q);
+    return rotation_matrix(q * r.k, r.s);
+}
+
+// to_mat3 in scalar code: where the lanes below do not pay, and in constant evaluation.
+template <class T>
+HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_scalar(const quat<T>& q) noexcept {
+    const T n = rotation_norm(q);
+    if (is_near_unit(n)) return scaled_rotation_matrix(q, near_unit_two_over(n));
+    return to_mat3_far(q);
+}
+
+// to_mat3 of a float q in 16-byte vector lanes, where GNU vectors and SSE are there. The entries
+// are stored column-major as [R00 R10 R20 R01] [R11 R21 R02 R12] R22, and each group of four is
+// formed where it is stored: 2 vector products, a sum and a scaling, with the shuffles on the one
+// load of q. The scalar form spends 9 + 9 scalar products and sums, and 6 shuffles to pack the
+// results for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9; this form 2.7).
+// Every entry is scaled_rotation_matrix's expression, operand for operand (x z - w y as
+// x z + (-(w y)), 1 - s a as 1 + (-s) a: both exact), so the bits are the same wherever nothing
+// contracts; with FMA contraction the scalar form's fused roundings differ (within the contraction
+// tolerance the tests allow).
+#if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
+    !defined(HAMILTON_NO_GNU_VECTORS)
+#if __has_builtin(__builtin_shufflevector)
+#define HAMILTON_DETAIL_MAT3_LANES 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_MAT3_LANES
+#define HAMILTON_DETAIL_MAT3_LANES 0
+#endif
+#if HAMILTON_DETAIL_MAT3_LANES
+// float only. double in 32-byte lanes (AVX) was measured too: to_mat3 0.74x -> 0.99x GLM with
+// g++ -O3 -march=native, but to_mat4, which must keep to_mat3's bits, 1.04x -> 0.80x.
+template <class T>
+inline constexpr bool mat3_lanes_for = std::is_same_v<T, float>;
+template <class T>  // float; a template so that quat and mat3 need only be complete where it is used
+HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
+    static_assert(std::is_same_v<T, float> && sizeof(quat<T>) == 16 && sizeof(mat3<T>) == 36,
+                  "float, packed x, y, z, w and 9 entries");
+    typedef float v4 __attribute__((vector_size(16), aligned(4)));
+    v4 v;
+    std::memcpy(&v, &q.x, sizeof v);  // x y z w
+    const v4 t = v * v;
+    const v4 p = t + __builtin_shufflevector(t, t, 1, 0, 3, 2);  // x² + y², ., z² + w², .
+    const v4 n = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);  // rotation_norm(q) in every lane
+    if (!is_near_unit(n[0])) return to_mat3_far(q);
+    const v4 two = {2.0f, 2.0f, 2.0f, 2.0f};
+    const v4 s = two * (two - n);  // near_unit_two_over
+    // Signs applied as products with ±1 (exact, and no casts between vector types).
+    const v4 neg0 = {-1.0f, 1.0f, 1.0f, 1.0f}, neg23 = {1.0f, 1.0f, -1.0f, -1.0f}, neg3 = {1.0f, 1.0f, 1.0f, -1.0f};
+    const v4 ns = s * neg0;  // -s, s, s, s
+    const v4 zw = __builtin_shufflevector(v, v, 2, 3, 3, 3);
+    // y y + z z, x y + w z, x z - w y, x y - w z
+    const v4 a = __builtin_shufflevector(v, v, 1, 0, 0, 0) * __builtin_shufflevector(v, v, 1, 1, 2, 1) +
+                 zw * __builtin_shufflevector(v, v, 2, 2, 1, 2) * neg23;
+    // x x + z z, y z + w x, x z + w y, y z - w x
+    const v4 b = __builtin_shufflevector(v, v, 0, 1, 0, 1) * __builtin_shufflevector(v, v, 0, 2, 2, 2) +
+                 zw * __builtin_shufflevector(v, v, 2, 0, 1, 0) * neg3;
+    v4 c0 = ns * a, c1 = ns * b;
+    c0[0] += 1.0f;
+    c1[0] += 1.0f;
+    mat3<T> m;
+    std::memcpy(m.data, &c0, sizeof c0);
+    std::memcpy(m.data + 4, &c1, sizeof c1);
+    m.data[8] = 1.0f - s[0] * p[0];
+    return m;
+}
+#endif
 }  // namespace detail
 
 namespace detail {
