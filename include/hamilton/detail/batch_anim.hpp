@@ -324,8 +324,6 @@ HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const
 #endif
     for (std::size_t j = 0; j < m; ++j) q[j] = quat<T>{x[j], y[j], z[j], w[j]};
 }
-#if HAMILTON_DETAIL_NLERP_LANES
-#endif
 
 #if HAMILTON_DETAIL_NLERP_LANES
 // operator*'s statements on x, y, z, w vectors (the same bits, and the same contraction as the single
