@@ -110,9 +110,10 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
 
 TEMPLATE_TEST_CASE("to_mat3's vector-lane form gives the scalar form's bits; near-unit boundary and far q included",
                    "[matrix][to_mat3]", HAMILTON_REAL_TYPES) {
-    // float takes to_mat3_lanes where GNU vectors and SSE are there; the scalar form is the same
-    // expressions one entry at a time, and is what constant evaluation runs. Without contraction or
-    // fast math the two must agree bit for bit, so one wrong lane, sign or operand order fails here.
+    // float (and double with AVX) takes to_mat3_lanes where GNU vectors and SSE are there; the
+    // scalar form is the same expressions one entry at a time, and is what constant evaluation runs.
+    // Without contraction or fast math the two must agree bit for bit, so one wrong lane, sign or
+    // operand order fails here.
     using T = TestType;
     const auto scalar_form = [](const quat<T>& q) { return detail::to_mat3_scalar(q); };
     const auto agree = [](const mat3<T>& a, const mat3<T>& b) {

@@ -288,8 +288,8 @@ inline dualquat<T> blend(const dualquat<T>* dq, const typename dualquat<T>::valu
     for (std::size_t i = 0; i < n; ++i) {
         const T w0 = weights_or_null ? weights_or_null[i] : T(1);
         const T w = dot(dq[0].real, dq[i].real) < T(0) ? -w0 : w0;
-        r += dq[i].real * w;
-        d += dq[i].dual * w;
+        r += detail::rounded_scaled(dq[i].real, w);
+        d += detail::rounded_scaled(dq[i].dual, w);
     }
     return normalize(dualquat<T>{r, d});
 }

@@ -83,6 +83,10 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
 /// The 4×4 rigid transform rotating by q (as to_mat3) and then translating by translation.
 template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
+#if HAMILTON_DETAIL_MAT3_LANES
+    if constexpr (detail::mat3_lanes_for<T>)
+        if (!__builtin_is_constant_evaluated()) return detail::to_mat4_lanes(q, translation);
+#endif
     return mat4<T>(to_mat3(q), translation);  // to_mat3's bits, in every build
 }
 

@@ -14,6 +14,7 @@
 #include "fp.hpp"
 #include "fwd.hpp"
 #include "quat_impl.hpp"
+#include "vec3_impl.hpp"  // rounded
 
 namespace hamilton {
 
@@ -111,17 +112,18 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_scalar(const quat<T>& q) noexce
     return to_mat3_far(q);
 }
 
-// to_mat3 of a float q in 16-byte vector lanes, where GNU vectors and SSE are there. The entries
-// are stored column-major as [R00 R10 R20 R01] [R11 R21 R02 R12] R22, and each group of four is
-// formed where it is stored: 2 vector products, a sum and a scaling, with the shuffles on the one
-// load of q. The scalar form spends 9 + 9 scalar products and sums, and 6 shuffles to pack the
-// results for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9; this form 2.7).
+// to_mat3 in vector lanes where GNU vectors and SSE are there: float in 16 bytes, double in 32
+// (AVX). The entries are stored column-major as [R00 R10 R20 R01] [R11 R21 R02 R12] R22, and each
+// group of four is formed where it is stored: 2 vector products, a sum and a scaling, with the
+// shuffles on the one load of q. The scalar form spends 9 + 9 scalar products and sums, and 6
+// shuffles to pack the results for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9;
+// this form 2.7).
 // Every entry is scaled_rotation_matrix's expression, operand for operand (x z - w y as
 // x z + (-(w y)), 1 - s a as 1 + (-s) a: both exact), so the bits are the same wherever nothing
 // contracts; with FMA contraction the scalar form's fused roundings differ (within the contraction
 // tolerance the tests allow).
 #if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
-    !defined(HAMILTON_NO_GNU_VECTORS)
+    !defined(HAMILTON_NO_GNU_VECTORS) && HAMILTON_DETAIL_HAS_BIT_CAST
 #if __has_builtin(__builtin_shufflevector)
 #define HAMILTON_DETAIL_MAT3_LANES 1
 #endif
@@ -130,25 +132,38 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_scalar(const quat<T>& q) noexce
 #define HAMILTON_DETAIL_MAT3_LANES 0
 #endif
 #if HAMILTON_DETAIL_MAT3_LANES
-// float only. double in 32-byte lanes (AVX) was measured too: to_mat3 0.74x -> 0.99x GLM with
-// g++ -O3 -march=native, but to_mat4, which must keep to_mat3's bits, 1.04x -> 0.80x.
+// float; double only with AVX (32-byte lanes; in two-lane SSE2 halves it would take more shuffles
+// than the scalar form saves).
 template <class T>
-inline constexpr bool mat3_lanes_for = std::is_same_v<T, float>;
-template <class T>  // float; a template so that quat and mat3 need only be complete where it is used
-HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
-    static_assert(std::is_same_v<T, float> && sizeof(quat<T>) == 16 && sizeof(mat3<T>) == 36,
-                  "float, packed x, y, z, w and 9 entries");
-    typedef float v4 __attribute__((vector_size(16), aligned(4)));
+inline constexpr bool mat3_lanes_for = std::is_same_v<T, float>
+#if defined(__AVX__)
+                                       || std::is_same_v<T, double>
+#endif
+    ;
+template <class T>
+struct mat3_lanes_of {
+    typedef T type __attribute__((vector_size(4 * sizeof(T)), aligned(sizeof(T))));
+};
+template <class T>
+using mat3_v4 = typename mat3_lanes_of<T>::type;
+
+// The three groups of to_mat3(q)'s entries, [R00 R10 R20 R01] [R11 R21 R02 R12] R22, when |q|² is
+// near 1; false (and nothing formed) otherwise. One function for to_mat3 and to_mat4, so that both
+// get the same expressions, and so the same contraction and the same bits.
+template <class T>  // a template, so that quat and mat3 need only be complete where it is used
+HAMILTON_DETAIL_INLINE bool mat3_lane_groups(const quat<T>& q, mat3_v4<T>& c0, mat3_v4<T>& c1, T& r22) noexcept {
+    static_assert(sizeof(quat<T>) == 4 * sizeof(T), "packed x, y, z, w");
+    typedef mat3_v4<T> v4;
     v4 v;
     std::memcpy(&v, &q.x, sizeof v);  // x y z w
     const v4 t = v * v;
     const v4 p = t + __builtin_shufflevector(t, t, 1, 0, 3, 2);  // x² + y², ., z² + w², .
     const v4 n = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);  // rotation_norm(q) in every lane
-    if (!is_near_unit(n[0])) return to_mat3_far(q);
-    const v4 two = {2.0f, 2.0f, 2.0f, 2.0f};
+    if (!is_near_unit(n[0])) return false;
+    const v4 two = {T(2), T(2), T(2), T(2)};
     const v4 s = two * (two - n);  // near_unit_two_over
-    // Signs applied as products with ±1 (exact, and no casts between vector types).
-    const v4 neg0 = {-1.0f, 1.0f, 1.0f, 1.0f}, neg23 = {1.0f, 1.0f, -1.0f, -1.0f}, neg3 = {1.0f, 1.0f, 1.0f, -1.0f};
+    // Signs applied as products with ±1 (exact).
+    const v4 neg0 = {T(-1), T(1), T(1), T(1)}, neg23 = {T(1), T(1), T(-1), T(-1)}, neg3 = {T(1), T(1), T(1), T(-1)};
     const v4 ns = s * neg0;  // -s, s, s, s
     const v4 zw = __builtin_shufflevector(v, v, 2, 3, 3, 3);
     // y y + z z, x y + w z, x z - w y, x y - w z
@@ -157,13 +172,66 @@ HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
     // x x + z z, y z + w x, x z + w y, y z - w x
     const v4 b = __builtin_shufflevector(v, v, 0, 1, 0, 1) * __builtin_shufflevector(v, v, 0, 2, 2, 2) +
                  zw * __builtin_shufflevector(v, v, 2, 0, 1, 0) * neg3;
-    v4 c0 = ns * a, c1 = ns * b;
-    c0[0] += 1.0f;
-    c1[0] += 1.0f;
+    // 1 + (-s a) in lane 0, and + (-0) (exact for every value, -0 included) in the others: a
+    // vector add, where an element update (c[0] += 1) took g++ through the stack.
+    const v4 one0 = {T(1), -T(0), -T(0), -T(0)};
+    c0 = ns * a + one0;
+    c1 = ns * b + one0;
+    // R22 = 1 - s (x² + y²) as a scalar: the one entry that contraction fused in to_mat3 and not
+    // in to_mat4 (clang -ffp-contract=fast), so where there is an FMA it is one, explicitly.
+#if defined(__FMA__)
+    r22 = std::fma(-s[0], p[0], T(1));
+#else
+    r22 = T(1) - s[0] * p[0];
+#endif
+    return true;
+}
+
+template <class T>  // mat3_lanes_for<T>
+HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
+    static_assert(sizeof(mat3<T>) == 9 * sizeof(T), "9 packed entries");
+    mat3_v4<T> c0 = {}, c1 = {};  // set on the path that reads them (the initializers keep
+    T r22 = 0;                 // g++'s -Wmaybe-uninitialized quiet; they cost nothing)
+    if (!mat3_lane_groups(q, c0, c1, r22)) return to_mat3_far(q);
     mat3<T> m;
     std::memcpy(m.data, &c0, sizeof c0);
     std::memcpy(m.data + 4, &c1, sizeof c1);
-    m.data[8] = 1.0f - s[0] * p[0];
+    m.data[8] = r22;
+    return m;
+}
+
+// to_mat4(q, t) from the same groups: the columns [R00 R10 R20 0] [R01 R11 R21 0] [R02 R12 R22 0]
+// [t 1] by 2 shuffles and 2 masks, and the far path's matrix loaded into the same vectors, so both
+// paths meet in registers and the matrix is written once by 4 vector stores (a mat4 built from the
+// mat3 took g++ through the stack and 16 scalar stores: 3.8 ns against 3.4 here, g++ -O2).
+template <class T>  // mat3_lanes_for<T>
+HAMILTON_DETAIL_INLINE mat4<T> to_mat4_lanes(const quat<T>& q, const vec3<T>& t) noexcept {
+    static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "16 packed entries");
+    typedef mat3_v4<T> v4;
+    v4 c0 = {}, c1 = {}, k0, k1, k2;  // as in to_mat3_lanes
+    T r22 = 0;
+    if (mat3_lane_groups(q, c0, c1, r22)) {
+        // Lane 3 cleared by a bit mask (a zero lane written as a shuffle became an extract and
+        // an insert per column).
+        typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
+        typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
+        const u4 keep = {-1, -1, -1, 0};
+        const v4 r = {r22, T(0), T(0), T(0)};
+        k0 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c0) & keep);
+        k1 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, __builtin_shufflevector(c0, c1, 3, 4, 5, 5)) & keep);
+        k2 = __builtin_shufflevector(c1, r, 2, 3, 4, 5);
+    } else {
+        const mat3<T> f = to_mat3_far(q);
+        k0 = v4{f.data[0], f.data[1], f.data[2], T(0)};
+        k1 = v4{f.data[3], f.data[4], f.data[5], T(0)};
+        k2 = v4{f.data[6], f.data[7], f.data[8], T(0)};
+    }
+    const v4 k3 = {t.x, t.y, t.z, T(1)};
+    mat4<T> m;
+    std::memcpy(m.data, &k0, sizeof k0);
+    std::memcpy(m.data + 4, &k1, sizeof k1);
+    std::memcpy(m.data + 8, &k2, sizeof k2);
+    std::memcpy(m.data + 12, &k3, sizeof k3);
     return m;
 }
 #endif
