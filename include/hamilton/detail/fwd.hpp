@@ -12,5 +12,7 @@ template <class T>
 struct quat;
 template <class T>
 struct mat3;
+template <class T>
+struct mat4;
 
 }  // namespace hamilton
