@@ -42,11 +42,6 @@ constexpr vec3<T> dq_translation(const quat<T>& r_any, const quat<T>& d_any) noe
     return v * (T(2) / n);
 }
 
-// The unit dual quaternion nearest in the sense of Kavan et al. 2008: r' = r / |r|, d' = d / |r|, then
-// the part of d' along r' removed, d' -= r' (r' · d'), so that r' · d' = 0 (to rounding). This is the
-// exact normalization (r + εd) / |r + εd| with |r + εd| = |r| + ε (r · d) / |r|. A zero real part
-// gives the identity; NaN anywhere gives NaN; an infinite real part gives its direction (as
-// quat normalize) and a dual part divided by infinity.
 // q w with each product rounded before blend sums it. Contracted, r += q w became fma(q, w, r) in
 // one inlining context and not in another (g++ -O3 -march=native), so blend of (a, b) and of
 // (a, -b), the same sum, differed in the last bit; rounded terms sum alike everywhere.
@@ -54,6 +49,12 @@ template <class T>
 quat<T> rounded_scaled(const quat<T>& q, T w) noexcept {
     return {rounded(q.x * w), rounded(q.y * w), rounded(q.z * w), rounded(q.w * w)};
 }
+
+// The unit dual quaternion nearest in the sense of Kavan et al. 2008: r' = r / |r|, d' = d / |r|, then
+// the part of d' along r' removed, d' -= r' (r' · d'), so that r' · d' = 0 (to rounding). This is the
+// exact normalization (r + εd) / |r + εd| with |r + εd| = |r| + ε (r · d) / |r|. A zero real part
+// gives the identity; NaN anywhere gives NaN; an infinite real part gives its direction (as
+// quat normalize) and a dual part divided by infinity.
 template <class T>
 dq_parts<T> dq_normalize_guarded(const quat<T>& r, const quat<T>& d) noexcept {
     if (has_nan(r) || has_nan(d)) return nan_dq<T>();
