@@ -163,6 +163,93 @@ TEMPLATE_TEST_CASE("section 7: the product formula, against the document's formu
     CHECK(w.ulps <= ulps::arithmetic);
 }
 
+namespace {
+// The product's two documented summation orders (quat.hpp, detail::product_pairwise), each rounding
+// kept in its own statement so that nothing here can contract across them.
+template <class T>
+quat<T> product_in_order(const quat<T>& p, const quat<T>& q, bool pairwise) {
+    const T t[4][4] = {{p.w * q.x, p.x * q.w, p.y * q.z, p.z * q.y},
+                       {p.w * q.y, p.y * q.w, p.z * q.x, p.x * q.z},
+                       {p.w * q.z, p.z * q.w, p.x * q.y, p.y * q.x},
+                       {p.w * q.w, -(p.x * q.x), -(p.y * q.y), p.z * q.z}};
+    T r[4];
+    for (int c = 0; c < 4; ++c) {
+        if (pairwise) {
+            const T lo = t[c][0] + t[c][1];
+            const T hi = t[c][2] - t[c][3];
+            r[c] = lo + hi;
+        } else {
+            const T s1 = t[c][0] + t[c][1];
+            const T s2 = s1 + t[c][2];
+            r[c] = s2 - t[c][3];
+        }
+    }
+    return {r[0], r[1], r[2], r[3]};
+}
+// Equal values with equal signs of zero (long double's padding bytes are not compared).
+template <class T>
+bool same_bits(const quat<T>& a, const quat<T>& b) {
+    const auto same = [](T u, T v) {
+        return (std::isnan(u) && std::isnan(v)) || (u == v && std::signbit(u) == std::signbit(v));
+    };
+    return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z) && same(a.w, b.w);
+}
+template <class T>
+constexpr quat<T> fixed_factor(int i) {
+    const T c[6][4] = {{T(0.1), T(-1.7), T(3.3), T(0.25)},     {T(-2.9), T(0.013), T(1.1), T(-0.7)},
+                       {T(1e-3), T(5.5), T(-0.31), T(2.2)},     {T(0.6), T(0.8), T(-0.0), T(1e4)},
+                       {T(-7.25), T(3.1e-5), T(0.9), T(-0.45)}, {T(1.3), T(-1.9), T(2.7), T(-3.1)}};
+    return {c[i][0], c[i][1], c[i][2], c[i][3]};
+}
+template <class T>
+struct fixed_products {
+    quat<T> r[36];
+};
+template <class T>
+constexpr fixed_products<T> fixed_products_table() {
+    fixed_products<T> t{};
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) t.r[6 * i + j] = fixed_factor<T>(i) * fixed_factor<T>(j);
+    return t;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE("the product sums in its documented order, at run time as in constant evaluation",
+                   "[quat][random]", HAMILTON_ALL_REAL_TYPES) {
+    using T = TestType;
+    // Pairwise for float under clang (in SSE lanes at run time), left to right elsewhere. Where the
+    // compiler may contract or reassociate, the bits are not the formula's; the bound still holds.
+    const bool pairwise = detail::product_pairwise<T>;
+    const bool exact = !target_may_contract && !HAMILTON_TEST_FAST_MATH;
+    rng g(71);
+    int same = 0, orders_differ = 0;
+    for (int n = 0; n < n_random; ++n) {
+        const quat<T> p = random_general<T>(g, 3), q = random_general<T>(g, 3);
+        const quat<T> want = product_in_order(p, q, pairwise);
+        same += same_bits(p * q, want) ? 1 : 0;
+        orders_differ += same_bits(product_in_order(p, q, true), product_in_order(p, q, false)) ? 0 : 1;
+        CHECK(error_ulps(p * q, ref_::mul(ref(p), ref(q))) <= ulps::arithmetic);
+    }
+    // The two orders round differently on these inputs, so the bit check tells them apart (where
+    // it runs: fast math reassociates both into one).
+    if (exact) {
+        CHECK(orders_differ > n_random / 10);
+        CHECK(same == n_random);
+    }
+    // Constant evaluation runs the scalar form: the same bits as the run-time (vector) form.
+    constexpr fixed_products<T> table = fixed_products_table<T>();
+    quat<T> f[6];
+    for (int i = 0; i < 6; ++i) f[i] = fixed_factor<T>(i);
+    volatile int one = 1;  // the run-time products are computed at run time
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            const quat<T> r = f[i * one] * f[j * one];
+            INFO("factors " << i << ", " << j);
+            if (exact) CHECK(same_bits(r, table.r[6 * i + j]));
+            CHECK(error_ulps(r, ref_::mul(ref(f[i]), ref(f[j]))) <= ulps::arithmetic);
+        }
+}
+
 TEMPLATE_TEST_CASE("section 8: q q̄ = q̄ q = |q|², and the inverse formula q⁻¹ = q̄ / |q|²",
                    "[quat][document][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;

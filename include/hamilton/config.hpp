@@ -9,8 +9,8 @@
 //   HAMILTON_NO_GNU_VECTORS     batch.hpp: plain loops everywhere, no GNU vector types (the g++
 //                               AVX-512 path and its streaming stores, and the lane kernels of
 //                               compose, nlerp, the pairs forms and slerp's copies), and
-//                               to_mat3 and to_mat4 (float; double with AVX) in scalar code; the
-//                               same bits where nothing contracts.
+//                               to_mat3 and to_mat4 (float; double with AVX) and clang's float
+//                               a * b in scalar code; the same bits where nothing contracts.
 //
 // Every other HAMILTON_DETAIL_* macro is internal and may change without notice.
 #pragma once

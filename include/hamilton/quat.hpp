@@ -79,14 +79,28 @@ struct quat {
     /// @}
 
     /// The Hamilton product (section 7's formula with a = w, b = x, c = y, d = z).
+    /// Float under clang sums each component's terms pairwise, elsewhere left to right (GLM's
+    /// order); see detail::product_pairwise.
     friend constexpr quat operator*(const quat& p, const quat& q) noexcept {
-        // w first: g++ does not reschedule at -O2 on x86, and in this order a chain of products
-        // (each one's p the previous result) runs about 10 % faster (GLM's order); same results.
-        const T rw = p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z;
-        const T rx = p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y;
-        const T ry = p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z;
-        const T rz = p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x;
-        return {rx, ry, rz, rw};
+#if HAMILTON_DETAIL_PRODUCT_LANES
+        if constexpr (std::is_same_v<T, float>)
+            if (!__builtin_is_constant_evaluated()) return detail::product_lanes(p, q);
+#endif
+        if constexpr (detail::product_pairwise<T>) {
+            const T rw = (p.w * q.w - p.x * q.x) + (p.y * -q.y - p.z * q.z);
+            const T rx = (p.w * q.x + p.x * q.w) + (p.y * q.z - p.z * q.y);
+            const T ry = (p.w * q.y + p.y * q.w) + (p.z * q.x - p.x * q.z);
+            const T rz = (p.w * q.z + p.z * q.w) + (p.x * q.y - p.y * q.x);
+            return {rx, ry, rz, rw};
+        } else {
+            // w first: g++ does not reschedule at -O2 on x86, and in this order a chain of products
+            // (each one's p the previous result) runs about 10 % faster (GLM's order); same results.
+            const T rw = p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z;
+            const T rx = p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y;
+            const T ry = p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z;
+            const T rz = p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x;
+            return {rx, ry, rz, rw};
+        }
     }
     /// Scaling by a scalar s.
     /// @{

@@ -1006,9 +1006,11 @@ struct runner {
                 const bool negate_b = d < T(0);
                 const dualquat<T> got = sclerp(a, b, t);
                 const auto e = err_dq(got, sclerp(widen<R>(a), widen<R>(b), R(t), negate_b));
-                // Fast math reassociates that dot product differently in sclerp and here, so within a
+                // Fast math reassociates that dot product differently in sclerp and here, and FMA
+                // contraction may fuse it (or the products b is normalized with) differently in the
+                // two inlining contexts (clang native, float: d = 0 here, < 0 in sclerp), so within a
                 // few roundings of zero the function may have taken the other path: either one counts.
-                if (build_fast_math && std::fabs(d) <= T(64) * std::numeric_limits<T>::epsilon())
+                if ((build_fast_math || build_fma) && std::fabs(d) <= T(64) * std::numeric_limits<T>::epsilon())
                     return std::min(e, err_dq(got, sclerp(widen<R>(a), widen<R>(b), R(t), !negate_b)));
                 return e;
             };

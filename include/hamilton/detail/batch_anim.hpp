@@ -326,15 +326,22 @@ HAMILTON_DETAIL_INLINE void join_quats(const T* x, const T* y, const T* z, const
 }
 
 #if HAMILTON_DETAIL_NLERP_LANES
-// operator*'s statements on x, y, z, w vectors (the same bits, and the same contraction as the single
-// product's), for both compose kernels.
-template <class V>
+// operator*'s statements on x, y, z, w vectors of T (the same bits, and the same contraction as the
+// single product's; pairwise where product_pairwise<T>), for both compose kernels.
+template <class T, class V>
 HAMILTON_DETAIL_INLINE void product_terms(const V& px, const V& py, const V& pz, const V& pw, const V& qx, const V& qy,
                                           const V& qz, const V& qw, V& rx, V& ry, V& rz, V& rw) noexcept {
-    rw = pw * qw - px * qx - py * qy - pz * qz;
-    rx = pw * qx + px * qw + py * qz - pz * qy;
-    ry = pw * qy + py * qw + pz * qx - px * qz;
-    rz = pw * qz + pz * qw + px * qy - py * qx;
+    if constexpr (product_pairwise<T>) {
+        rw = (pw * qw - px * qx) + (py * -qy - pz * qz);
+        rx = (pw * qx + px * qw) + (py * qz - pz * qy);
+        ry = (pw * qy + py * qw) + (pz * qx - px * qz);
+        rz = (pw * qz + pz * qw) + (px * qy - py * qx);
+    } else {
+        rw = pw * qw - px * qx - py * qy - pz * qz;
+        rx = pw * qx + px * qw + py * qz - pz * qy;
+        ry = pw * qy + py * qw + pz * qx - px * qz;
+        rz = pw * qz + pz * qw + px * qy - py * qx;
+    }
 }
 #endif
 
@@ -355,7 +362,7 @@ HAMILTON_DETAIL_INLINE void compose_block(const quat<T>* a, const quat<T>* b, qu
         load_groups(a + i, px, py, pz, pw);
         load_groups(b + i, qx, qy, qz, qw);
         v4 rx, ry, rz, rw;
-        product_terms(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
+        product_terms<T>(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
         store_groups(out + i, rx, ry, rz, rw);
     }
 }
@@ -545,7 +552,7 @@ HAMILTON_DETAIL_ANIM_NOINLINE std::size_t compose_soa_block(const soa_arrays<T>&
         HAMILTON_DETAIL_PIN(px); HAMILTON_DETAIL_PIN(py); HAMILTON_DETAIL_PIN(pz); HAMILTON_DETAIL_PIN(pw);
         HAMILTON_DETAIL_PIN(qx); HAMILTON_DETAIL_PIN(qy); HAMILTON_DETAIL_PIN(qz); HAMILTON_DETAIL_PIN(qw);
         v4 rx, ry, rz, rw;
-        product_terms(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
+        product_terms<T>(px, py, pz, pw, qx, qy, qz, qw, rx, ry, rz, rw);
         std::memcpy(ox + i, &rx, sizeof rx), std::memcpy(oy + i, &ry, sizeof ry);
         std::memcpy(oz + i, &rz, sizeof rz), std::memcpy(ow + i, &rw, sizeof rw);
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <type_traits>
 
@@ -28,6 +29,56 @@ template <class T>
 constexpr quat<T> nan_quat() noexcept {
     return {quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>()};
 }
+}  // namespace detail
+
+namespace detail {
+// The Hamilton product's four terms per component, t1 + t2 + t3 - t4 (section 7's order), are summed
+// pairwise, (t1 + t2) + (t3 - t4), for float under clang, and left to right, GLM's order, elsewhere.
+// With clang the pairwise form runs as one SSE vector product (below): 1.7-2.0x GLM's a[i] * b[i]
+// loop and 1.4-1.5x its product chain in float (Zen 5), where the left-to-right scalar form was
+// 0.92-1.01x. With g++ the vector form is slower (its own -O3 loop vectorizes across elements, and
+// a chain of products round-trips through scalars: 0.77x), and in double the pairwise scalar form
+// slows a[i] * b[i] (g++ -O2 0.81x). The pairwise sum's error bound is the smaller; each order gives
+// the same bits in every path of its build (constant evaluation, the vector form, the batch kernels)
+// wherever nothing contracts.
+#if defined(__clang__)
+template <class T>
+inline constexpr bool product_pairwise = std::is_same_v<T, float>;
+#else
+template <class T>
+inline constexpr bool product_pairwise = false;
+#endif
+
+#if defined(__clang__) && defined(__SSE2__) && !defined(HAMILTON_NO_GNU_VECTORS) && defined(__has_builtin) && \
+    HAMILTON_DETAIL_HAS_BIT_CAST
+#if __has_builtin(__builtin_shufflevector)
+#define HAMILTON_DETAIL_PRODUCT_LANES 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_PRODUCT_LANES
+#define HAMILTON_DETAIL_PRODUCT_LANES 0
+#endif
+#if HAMILTON_DETAIL_PRODUCT_LANES
+// The float product in lanes (x, y, z, w): each lane is the pairwise scalar expression, operand for
+// operand (t - u as t + (-u), with the sign flipped on q's copy: exact), written as one expression
+// so that contraction fuses it as it fuses the scalar form and the compose kernels' product_terms.
+template <class Q>  // quat<float>; a template, so that quat need only be complete where it is used
+HAMILTON_DETAIL_INLINE Q product_lanes(const Q& p, const Q& q) noexcept {
+    typedef float v4 __attribute__((vector_size(16)));
+    typedef int i4 __attribute__((vector_size(16)));
+    static_assert(sizeof(Q) == sizeof(v4), "packed x, y, z, w");
+    v4 a, b;  // loaded whole: built from the four components, clang assembled them in 5 shuffles
+    std::memcpy(&a, &p.x, sizeof a);
+    std::memcpy(&b, &q.x, sizeof b);
+    const i4 neg3 = {0, 0, 0, static_cast<int>(0x80000000u)};  // the sign bit of lane w
+    const v4 b3330 = __builtin_bit_cast(v4, __builtin_bit_cast(i4, __builtin_shufflevector(b, b, 3, 3, 3, 0)) ^ neg3);
+    const v4 b2011 = __builtin_bit_cast(v4, __builtin_bit_cast(i4, __builtin_shufflevector(b, b, 2, 0, 1, 1)) ^ neg3);
+    const v4 r = (__builtin_shufflevector(a, a, 3, 3, 3, 3) * b + __builtin_shufflevector(a, a, 0, 1, 2, 0) * b3330) +
+                 (__builtin_shufflevector(a, a, 1, 2, 0, 1) * b2011 -
+                  __builtin_shufflevector(a, a, 2, 0, 1, 2) * __builtin_shufflevector(b, b, 1, 2, 0, 2));
+    return {r[0], r[1], r[2], r[3]};
+}
+#endif
 }  // namespace detail
 
 namespace detail {
