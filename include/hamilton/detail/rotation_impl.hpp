@@ -113,15 +113,20 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_scalar(const quat<T>& q) noexce
 }
 
 // to_mat3 in vector lanes where GNU vectors and SSE are there: float in 16 bytes, double in 32
-// (AVX). The entries are stored column-major as [R00 R10 R20 R01] [R11 R21 R02 R12] R22, and each
-// group of four is formed where it is stored: 2 vector products, a sum and a scaling, with the
-// shuffles on the one load of q. The scalar form spends 9 + 9 scalar products and sums, and 6
-// shuffles to pack the results for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9;
-// this form 2.7).
+// (AVX). The scalar form spends 9 + 9 scalar products and sums, and 6 shuffles to pack the results
+// for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9). Two lane forms, one per build,
+// so that to_mat3 and to_mat4 of a build share one and agree bit for bit:
+// - with FMA, each group of four stored entries, [R00 R10 R20 R01] [R11 R21 R02 R12] R22, is formed
+//   where it is stored (mat3_lane_groups): more shuffles of q, but the sign products fold into the
+//   fused multiply-adds and nothing is repacked (Zen 5, 1 Ki, float to_mat3 2.1 ns against the
+//   other form's 2.3, clang and g++ -O3 -march=native);
+// - without FMA, the diagonal, the off-diagonal sums and the differences as three vectors
+//   (mat3_lane_parts): 3 shuffles of q and 9 vector operations fewer, then repacked (float, g++ and
+//   clang -O2: to_mat3 2.6 ns against 2.7-2.8, to_mat4 3.1 against 3.4-3.6).
 // Every entry is scaled_rotation_matrix's expression, operand for operand (x z - w y as
-// x z + (-(w y)), 1 - s a as 1 + (-s) a: both exact), so the bits are the same wherever nothing
-// contracts; with FMA contraction the scalar form's fused roundings differ (within the contraction
-// tolerance the tests allow).
+// x z + (-(w y)), 1 - s a as 1 + (-s) a, z x for x z: all exact), so the bits are the same wherever
+// nothing contracts; with FMA contraction the scalar form's fused roundings differ (within the
+// contraction tolerance the tests allow).
 #if defined(__SSE2__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
     !defined(HAMILTON_NO_GNU_VECTORS) && HAMILTON_DETAIL_HAS_BIT_CAST
 #if __has_builtin(__builtin_shufflevector)
@@ -147,18 +152,32 @@ struct mat3_lanes_of {
 template <class T>
 using mat3_v4 = typename mat3_lanes_of<T>::type;
 
+// Where both lane forms start: q's lanes (x y z w), h = (x² + y², ., z² + w², .) and
+// rotation_norm(q) in every lane of n.
+template <class T>
+struct mat3_lane_start {
+    mat3_v4<T> v, h, n;
+};
+template <class T>  // a template, so that quat need only be complete where it is used
+HAMILTON_DETAIL_INLINE mat3_lane_start<T> lane_start(const quat<T>& q) noexcept {
+    static_assert(sizeof(quat<T>) == 4 * sizeof(T), "packed x, y, z, w");
+    typedef mat3_v4<T> v4;
+    v4 v;
+    std::memcpy(&v, &q.x, sizeof v);
+    const v4 t = v * v;
+    const v4 h = t + __builtin_shufflevector(t, t, 1, 0, 3, 2);
+    return {v, h, h + __builtin_shufflevector(h, h, 2, 3, 0, 1)};
+}
+
+#if defined(__FMA__)
 // The three groups of to_mat3(q)'s entries, [R00 R10 R20 R01] [R11 R21 R02 R12] R22, when |q|² is
 // near 1; false (and nothing formed) otherwise. One function for to_mat3 and to_mat4, so that both
 // get the same expressions, and so the same contraction and the same bits.
 template <class T>  // a template, so that quat and mat3 need only be complete where it is used
 HAMILTON_DETAIL_INLINE bool mat3_lane_groups(const quat<T>& q, mat3_v4<T>& c0, mat3_v4<T>& c1, T& r22) noexcept {
-    static_assert(sizeof(quat<T>) == 4 * sizeof(T), "packed x, y, z, w");
     typedef mat3_v4<T> v4;
-    v4 v;
-    std::memcpy(&v, &q.x, sizeof v);  // x y z w
-    const v4 t = v * v;
-    const v4 p = t + __builtin_shufflevector(t, t, 1, 0, 3, 2);  // x² + y², ., z² + w², .
-    const v4 n = p + __builtin_shufflevector(p, p, 2, 3, 0, 1);  // rotation_norm(q) in every lane
+    const mat3_lane_start<T> l = lane_start(q);
+    const v4 v = l.v, p = l.h, n = l.n;
     if (!is_near_unit(n[0])) return false;
     const v4 two = {T(2), T(2), T(2), T(2)};
     const v4 s = two * (two - n);  // near_unit_two_over
@@ -178,61 +197,107 @@ HAMILTON_DETAIL_INLINE bool mat3_lane_groups(const quat<T>& q, mat3_v4<T>& c0, m
     c0 = ns * a + one0;
     c1 = ns * b + one0;
     // R22 = 1 - s (x² + y²) as a scalar: the one entry that contraction fused in to_mat3 and not
-    // in to_mat4 (clang -ffp-contract=fast), so where there is an FMA it is one, explicitly.
-#if defined(__FMA__)
+    // in to_mat4 (clang -ffp-contract=fast), so it is one FMA, explicitly.
     r22 = std::fma(-s[0], p[0], T(1));
-#else
-    r22 = T(1) - s[0] * p[0];
-#endif
     return true;
 }
+#else
+// The entries of to_mat3(q) when |q|² is near 1 as three vectors: the diagonal d = (R00, R11, R22),
+// the scaled off-diagonal sums p = (R10, R21, R02) and differences m = (R01, R12, R20); lane 3 of
+// each is junk. False (and nothing formed) otherwise. From u = (y, z, x, w) and r = (z, x, y, w):
+// the products v u = (xy, yz, zx), w r = (wz, wx, wy), and u² + r² = (y² + z², z² + x², x² + y²).
+template <class T>  // a template, so that quat and mat3 need only be complete where it is used
+HAMILTON_DETAIL_INLINE bool mat3_lane_parts(const quat<T>& q, mat3_v4<T>& d, mat3_v4<T>& p, mat3_v4<T>& m) noexcept {
+    typedef mat3_v4<T> v4;
+    const mat3_lane_start<T> l = lane_start(q);
+    const v4 v = l.v, n = l.n;
+    if (!is_near_unit(n[0])) return false;
+    // Lane 3 of the constants is 0: g++ 12 builds a uniform vector constant from a scalar load and
+    // a shuffle (SSE2), and lane 3 of the results is junk anyway.
+    const v4 two = {T(2), T(2), T(2), T(0)}, one = {T(1), T(1), T(1), T(0)};
+    const v4 s = two * (two - n);  // near_unit_two_over
+    const v4 u = __builtin_shufflevector(v, v, 1, 2, 0, 3);
+    const v4 r = __builtin_shufflevector(v, v, 2, 0, 1, 3);
+    const v4 a = v * u, b = __builtin_shufflevector(v, v, 3, 3, 3, 3) * r;
+    const v4 uu = u * u, rr = r * r;  // the scalar form's rounded squares (clang contracts within a statement only)
+    d = one - s * (uu + rr);
+    p = s * (a + b);
+    m = s * (a - b);
+    return true;
+}
+#endif
 
 template <class T>  // mat3_lanes_for<T>
 HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
     static_assert(sizeof(mat3<T>) == 9 * sizeof(T), "9 packed entries");
-    mat3_v4<T> c0 = {}, c1 = {};  // set on the path that reads them (the initializers keep
-    T r22 = 0;                 // g++'s -Wmaybe-uninitialized quiet; they cost nothing)
+    typedef mat3_v4<T> v4;
+    // The initializers keep g++'s -Wmaybe-uninitialized quiet; they cost nothing.
+#if defined(__FMA__)
+    v4 c0 = {}, c1 = {};
+    T r22 = 0;
     if (!mat3_lane_groups(q, c0, c1, r22)) return to_mat3_far(q);
-    mat3<T> m;
-    std::memcpy(m.data, &c0, sizeof c0);
-    std::memcpy(m.data + 4, &c1, sizeof c1);
-    m.data[8] = r22;
-    return m;
+#else
+    v4 d = {}, p = {}, m = {};
+    if (!mat3_lane_parts(q, d, p, m)) return to_mat3_far(q);
+    const v4 dp = __builtin_shufflevector(d, p, 0, 4, 1, 5);  // R00 R10 R11 R21
+    const v4 c0 = __builtin_shufflevector(dp, m, 0, 1, 6, 4);  // R00 R10 R20 R01
+    const v4 c1 = __builtin_shufflevector(dp, __builtin_shufflevector(p, m, 2, 2, 5, 5), 2, 3, 4, 6);  // R11 R21 R02 R12
+    const T r22 = d[2];
+#endif
+    mat3<T> out;
+    std::memcpy(out.data, &c0, sizeof c0);
+    std::memcpy(out.data + 4, &c1, sizeof c1);
+    out.data[8] = r22;
+    return out;
 }
 
-// to_mat4(q, t) from the same groups: the columns [R00 R10 R20 0] [R01 R11 R21 0] [R02 R12 R22 0]
-// [t 1] by 2 shuffles and 2 masks, and the far path's matrix loaded into the same vectors, so both
-// paths meet in registers and the matrix is written once by 4 vector stores (a mat4 built from the
-// mat3 took g++ through the stack and 16 scalar stores: 3.8 ns against 3.4 here, g++ -O2).
+// to_mat4(q, t) from the same lanes as to_mat3: the columns [R00 R10 R20 0] [R01 R11 R21 0]
+// [R02 R12 R22 0] [t 1], and the far path's matrix loaded into the same vectors, so both paths
+// meet in registers and the matrix is written once by 4 vector stores (a mat4 built from the mat3
+// took g++ through the stack and 16 scalar stores: 3.8 ns against 3.4 with the groups, g++ -O2).
 template <class T>  // mat3_lanes_for<T>
 HAMILTON_DETAIL_INLINE mat4<T> to_mat4_lanes(const quat<T>& q, const vec3<T>& t) noexcept {
     static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "16 packed entries");
     typedef mat3_v4<T> v4;
-    v4 c0 = {}, c1 = {}, k0, k1, k2;  // as in to_mat3_lanes
+    v4 k0, k1, k2;
+    // Lane 3 cleared by a bit mask (a zero lane written as a shuffle became an extract and an
+    // insert per column).
+    typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
+    typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
+    const u4 keep = {-1, -1, -1, 0};
+#if defined(__FMA__)
+    v4 c0 = {}, c1 = {};  // as in to_mat3_lanes
     T r22 = 0;
     if (mat3_lane_groups(q, c0, c1, r22)) {
-        // Lane 3 cleared by a bit mask (a zero lane written as a shuffle became an extract and
-        // an insert per column).
-        typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
-        typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
-        const u4 keep = {-1, -1, -1, 0};
         const v4 r = {r22, T(0), T(0), T(0)};
         k0 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c0) & keep);
         k1 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, __builtin_shufflevector(c0, c1, 3, 4, 5, 5)) & keep);
         k2 = __builtin_shufflevector(c1, r, 2, 3, 4, 5);
     } else {
+#else
+    v4 d = {}, p = {}, m = {};  // as in to_mat3_lanes
+    if (mat3_lane_parts(q, d, p, m)) {
+        const v4 dp = __builtin_shufflevector(d, p, 0, 4, 1, 5);  // R00 R10 R11 R21
+        const v4 c0 = __builtin_shufflevector(dp, m, 0, 1, 6, 7);  // R00 R10 R20 .
+        const v4 c1 = __builtin_shufflevector(__builtin_shufflevector(m, d, 0, 4, 1, 5), dp, 0, 3, 7, 7);  // R01 R11 R21 .
+        const v4 c2 = __builtin_shufflevector(__builtin_shufflevector(p, m, 2, 2, 5, 5), d, 0, 2, 6, 7);  // R02 R12 R22 .
+        k0 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c0) & keep);
+        k1 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c1) & keep);
+        k2 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c2) & keep);
+    } else {
+#endif
         const mat3<T> f = to_mat3_far(q);
         k0 = v4{f.data[0], f.data[1], f.data[2], T(0)};
         k1 = v4{f.data[3], f.data[4], f.data[5], T(0)};
         k2 = v4{f.data[6], f.data[7], f.data[8], T(0)};
     }
     const v4 k3 = {t.x, t.y, t.z, T(1)};
-    mat4<T> m;
-    std::memcpy(m.data, &k0, sizeof k0);
-    std::memcpy(m.data + 4, &k1, sizeof k1);
-    std::memcpy(m.data + 8, &k2, sizeof k2);
-    std::memcpy(m.data + 12, &k3, sizeof k3);
-    return m;
+    mat4<T> out;
+    std::memcpy(out.data, &k0, sizeof k0);
+    std::memcpy(out.data + 4, &k1, sizeof k1);
+    std::memcpy(out.data + 8, &k2, sizeof k2);
+    std::memcpy(out.data + 12, &k3, sizeof k3);
+    return out;
 }
 #endif
 }  // namespace detail
