@@ -41,18 +41,6 @@ constexpr double reassociation_ulps = 2;
 const std::size_t sizes[] = {0, 1, 2, 3, 7, 8, 9, 15, 16, 17, 31, 33, 1000};
 
 template <class T>
-bool same_bits(T a, T b) {
-    if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        return (a == b && hamilton::test::sign_bit(a) == hamilton::test::sign_bit(b)) || (hamilton::test::is_nan(a) && hamilton::test::is_nan(b));
-    else
-        return std::memcmp(&a, &b, sizeof(T)) == 0;
-}
-template <class T>
-bool same_bits(const vec3<T>& a, const vec3<T>& b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-
-template <class T>
 std::vector<vec3<T>> random_points(rng& g, std::size_t n, T scale) {
     std::vector<vec3<T>> v(n);
     for (auto& p : v) p = random_vec3<T>(g, scale);

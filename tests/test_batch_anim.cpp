@@ -37,11 +37,7 @@ template <class T>
 bool same_value(T a, T b, long double mag) {
     // NaN read from the bits: -ffinite-math-only folds std::isnan to false.
     if (hamilton::test::is_nan(a) || hamilton::test::is_nan(b)) return hamilton::test::is_nan(a) && hamilton::test::is_nan(b);
-    bool bits;
-    if constexpr (std::numeric_limits<T>::digits == 64)  // x87 long double: 10 bytes of value, 6 of padding
-        bits = a == b && hamilton::test::sign_bit(a) == hamilton::test::sign_bit(b);
-    else
-        bits = std::memcmp(&a, &b, sizeof(T)) == 0;
+    const bool bits = hamilton::test::same_bits(a, b);
     if (bits || (!target_may_contract && !fast_math)) return bits;
     const long double tolerance = std::max(target_may_contract ? contraction_ulps : 0.0L,
                                            fast_math ? reassociation_ulps : 0.0L);

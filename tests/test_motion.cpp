@@ -37,17 +37,20 @@ vec3<L> ref_to_rotvec(const quat<T>& q) {
 }
 
 /// Equal component by component including the sign of zero (long double has padding: no memcmp).
+/// Not support.hpp's same_bits: std::signbit and std::isnan, which -ffast-math folds (so there the
+/// sign of a zero is not compared; with same_bits, canonical(-q) differs from canonical(q) in it).
 template <class T>
-bool same_bits(T a, T b) {
+bool same_value_and_sign(T a, T b) {
     return (a == b && std::signbit(a) == std::signbit(b)) || (std::isnan(a) && std::isnan(b));
 }
 template <class T>
 bool bitwise_equal(const quat<T>& a, const quat<T>& b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && same_bits(a.w, b.w);
+    return same_value_and_sign(a.x, b.x) && same_value_and_sign(a.y, b.y) && same_value_and_sign(a.z, b.z) &&
+           same_value_and_sign(a.w, b.w);
 }
 template <class T>
 bool bitwise_equal(const vec3<T>& a, const vec3<T>& b) {
-    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+    return same_value_and_sign(a.x, b.x) && same_value_and_sign(a.y, b.y) && same_value_and_sign(a.z, b.z);
 }
 
 template <class T>

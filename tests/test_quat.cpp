@@ -164,8 +164,9 @@ TEMPLATE_TEST_CASE("section 7: the product formula, against the document's formu
 }
 
 namespace {
-// The product's two documented summation orders (quat.hpp, detail::product_pairwise), each rounding
-// kept in its own statement so that nothing here can contract across them.
+// The product's two documented summation orders (quat.hpp, detail::product_pairwise), a rounding a
+// statement. g++ contracts across statements, so the bit checks that use it run only where nothing
+// contracts (the test's `exact`).
 template <class T>
 quat<T> product_in_order(const quat<T>& p, const quat<T>& q, bool pairwise) {
     const T t[4][4] = {{p.w * q.x, p.x * q.w, p.y * q.z, p.z * q.y},
@@ -185,14 +186,6 @@ quat<T> product_in_order(const quat<T>& p, const quat<T>& q, bool pairwise) {
         }
     }
     return {r[0], r[1], r[2], r[3]};
-}
-// Equal values with equal signs of zero (long double's padding bytes are not compared).
-template <class T>
-bool same_bits(const quat<T>& a, const quat<T>& b) {
-    const auto same = [](T u, T v) {
-        return (std::isnan(u) && std::isnan(v)) || (u == v && std::signbit(u) == std::signbit(v));
-    };
-    return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z) && same(a.w, b.w);
 }
 template <class T>
 constexpr quat<T> fixed_factor(int i) {

@@ -370,6 +370,23 @@ bool sign_bit(T v) {
     constexpr std::size_t top = digits == 64 ? 9 : sizeof(T) - 1;
     return (raw[top] & 0x80u) != 0;
 }
+/// a and b are the same bits (NaN only as the same NaN). x87 long double has 6 padding bytes, so
+/// there: equal values with equal signs of zero, or both NaN.
+template <class T>
+bool same_bits(T a, T b) {
+    if constexpr (std::numeric_limits<T>::digits == 64)
+        return (a == b && sign_bit(a) == sign_bit(b)) || (is_nan(a) && is_nan(b));
+    else
+        return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+template <class T>
+bool same_bits(const vec3<T>& a, const vec3<T>& b) {
+    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
+template <class T>
+bool same_bits(const quat<T>& a, const quat<T>& b) {
+    return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z) && same_bits(a.w, b.w);
+}
 /// A subnormal v (nonzero, below the smallest normal), read from the bits: under denormals-are-zero
 /// v == 0 and std::fabs(v) < min cannot tell it from a zero.
 template <class T>
