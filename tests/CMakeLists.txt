@@ -21,13 +21,16 @@ target_include_directories(hamilton_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(hamilton_test_support PUBLIC hamilton::hamilton Catch2::Catch2 glm::glm
                       hamilton_project_options)
 
-# Every tests/test_*.cpp is its own executable; ctest lists each Catch2 case.
+# Every tests/test_*.cpp is its own executable; ctest lists each Catch2 case and runs it by name.
+# --warn NoTests: a name that selects no case fails instead of passing with nothing run. A ';' in a
+# case name splits it into two such names (CMake lists), and under wine a non-ASCII character does
+# not survive the command line, so case names are ASCII without ';'.
 file(GLOB _hamilton_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(_src IN LISTS _hamilton_tests)
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
   target_link_libraries(${_name} PRIVATE hamilton_test_support)
-  catch_discover_tests(${_name} DISCOVERY_MODE PRE_TEST)
+  catch_discover_tests(${_name} DISCOVERY_MODE PRE_TEST EXTRA_ARGS --warn NoTests)
 endforeach()
 
 # The batch tests again with HAMILTON_NO_GNU_VECTORS: the plain loops that compilers without GNU
@@ -37,7 +40,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     add_executable(${_name}_plain ${_name}.cpp)
     target_compile_definitions(${_name}_plain PRIVATE HAMILTON_NO_GNU_VECTORS)
     target_link_libraries(${_name}_plain PRIVATE hamilton_test_support)
-    catch_discover_tests(${_name}_plain DISCOVERY_MODE PRE_TEST TEST_SUFFIX " [no GNU vectors]")
+    catch_discover_tests(${_name}_plain DISCOVERY_MODE PRE_TEST TEST_SUFFIX " [no GNU vectors]" EXTRA_ARGS --warn NoTests)
   endforeach()
 endif()
 

@@ -5,7 +5,7 @@
 using namespace hamilton;
 using namespace hamilton::literals;
 
-TEST_CASE("the quaternion axiom i² = j² = k² = ijk = −1 holds at compile time", "[constexpr][quat]") {
+TEST_CASE("the quaternion axiom i^2 = j^2 = k^2 = ijk = -1 holds at compile time", "[constexpr][quat]") {
     STATIC_REQUIRE(1_i * 1_i == quatd::real(-1));
     STATIC_REQUIRE(1_j * 1_j == quatd::real(-1));
     STATIC_REQUIRE(1_k * 1_k == quatd::real(-1));

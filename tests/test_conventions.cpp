@@ -15,7 +15,7 @@ using namespace hamilton::literals;
 // =============================================================================================
 // quat.hpp, conventions block
 
-TEMPLATE_TEST_CASE("convention 1: storage and construction order is x, y, z, w; default is the identity",
+TEMPLATE_TEST_CASE("convention 1: storage and construction order is x, y, z, w, default is the identity",
                    "[conventions][quat]", HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     constexpr quat<T> q{1, 2, 3, 4};
@@ -69,7 +69,7 @@ TEMPLATE_TEST_CASE("convention 3: radians, and a positive angle is counterclockw
     CHECK(error_ulps(to_axis_angle(from_axis_angle(z, quarter)).angle, (long double)quarter) <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("convention 4: q and -q are the same rotation; == does not identify them, same_rotation does",
+TEMPLATE_TEST_CASE("convention 4: q and -q are the same rotation, == does not identify them, same_rotation does",
                    "[conventions][quat][rotation]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(4);
@@ -84,7 +84,7 @@ TEMPLATE_TEST_CASE("convention 4: q and -q are the same rotation; == does not id
     }
 }
 
-TEMPLATE_TEST_CASE("convention 5: a / b is a b^-1; left_divide(a, b) is a^-1 b", "[conventions][quat]",
+TEMPLATE_TEST_CASE("convention 5: a / b is a b^-1, left_divide(a, b) is a^-1 b", "[conventions][quat]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(5);
@@ -145,7 +145,7 @@ TEST_CASE("rotation convention: the document's section 10 product order is the R
     CHECK(length(rotate(q * qp, v) - rotate(qp, rotate(q, v))) > 0.05);
 }
 
-TEMPLATE_TEST_CASE("rotation convention: to_axis_angle gives an angle in [0, π]; the identity's axis is +x",
+TEMPLATE_TEST_CASE("rotation convention: to_axis_angle gives an angle in [0, pi], the identity's axis is +x",
                    "[conventions][rotation]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     CHECK(to_axis_angle(quat<T>{}).axis == vec3<T>{1, 0, 0});

@@ -114,7 +114,7 @@ struct dq_ulps {
 // ---------------------------------------------------------------------------------------------
 // Construction and parts
 
-TEMPLATE_TEST_CASE("dualquat: default is the identity; the parts of from_rotation_translation", "[dualquat]",
+TEMPLATE_TEST_CASE("dualquat: default is the identity, the parts of from_rotation_translation", "[dualquat]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     const dualquat<T> id;
@@ -224,7 +224,7 @@ TEMPLATE_TEST_CASE("dualquat: inverse, also for a non-unit real part", "[dualqua
     CHECK(all_nan(inverse(dualquat<T>{quat<T>(0, 0, 0, 0), quat<T>{1, 2, 3, 4}}).real));
 }
 
-TEMPLATE_TEST_CASE("dualquat: normalize gives |real| = 1 and real · dual = 0 and keeps the motion", "[dualquat][random]",
+TEMPLATE_TEST_CASE("dualquat: normalize gives |real| = 1 and real . dual = 0 and keeps the motion", "[dualquat][random]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(7005);
@@ -247,7 +247,7 @@ TEMPLATE_TEST_CASE("dualquat: normalize gives |real| = 1 and real · dual = 0 an
 // ---------------------------------------------------------------------------------------------
 // Matrices
 
-TEMPLATE_TEST_CASE("dualquat: from_mat4(to_mat4(dq)) is dq up to sign; non-rigid matrices give nullopt", "[dualquat][matrix]",
+TEMPLATE_TEST_CASE("dualquat: from_mat4(to_mat4(dq)) is dq up to sign, non-rigid matrices give nullopt", "[dualquat][matrix]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(7006);
@@ -432,7 +432,7 @@ TEMPLATE_TEST_CASE("dualquat: sclerp end points, shortest path, pure translation
 // ---------------------------------------------------------------------------------------------
 // Skinning
 
-TEMPLATE_TEST_CASE("dualquat: blend is Kavan's DLB with sign alignment; degenerate inputs defined", "[dualquat][blend]",
+TEMPLATE_TEST_CASE("dualquat: blend is Kavan's DLB with sign alignment, degenerate inputs defined", "[dualquat][blend]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(7010);
@@ -581,7 +581,7 @@ TEMPLATE_TEST_CASE("GLM parity: product, transform, construction, inverse, mat3x
     CHECK(from_glm_dq(glm::dualquat_cast(g24)) == a);
 }
 
-TEMPLATE_TEST_CASE("GLM is wrong: normalize leaves real · dual != 0, so the result is not a rigid motion",
+TEMPLATE_TEST_CASE("GLM is wrong: normalize leaves real . dual != 0, so the result is not a rigid motion",
                    "[dualquat][glm][glm-wrong]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     // A motion scaled by 2 with a dual part along the real part (drift after blending or integration).
@@ -642,7 +642,7 @@ TEMPLATE_TEST_CASE("GLM is wrong: dualquat_cast of a scaled matrix returns a non
     CHECK_FALSE(try_from_mat4(scaled));
 }
 
-TEMPLATE_TEST_CASE("GLM: lerp is the unnormalized two-bone DLB; blend normalizes it properly", "[dualquat][glm]",
+TEMPLATE_TEST_CASE("GLM: lerp is the unnormalized two-bone DLB, blend normalizes it properly", "[dualquat][glm]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(7013);

@@ -479,7 +479,7 @@ double ours_rebuild_error(const quat<T>& q) {
 #define HAMILTON_TEST_CLANG 0
 #endif
 
-TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock; ours rebuilds q", "[euler][glm][lock]") {
+TEST_CASE("GLM eulerAngles is wrong at and near gimbal lock, ours rebuilds q", "[euler][glm][lock]") {
     const float hf = 1.57079637f;           // float(pi/2)
     const double hd = 1.5707963267948966;   // double(pi/2)
     const auto qf = [](float a, float b, float c) {

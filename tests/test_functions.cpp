@@ -24,7 +24,7 @@ constexpr int wide = std::numeric_limits<T>::max_exponent10 - 8;
 // ---------------------------------------------------------------------------------------------
 // sqrt: the document's branch rule and its worked example
 
-TEMPLATE_TEST_CASE("sqrt(i) = √2/2 + √2/2 i; the document's √2 + √2 i squares to 4i, not i",
+TEMPLATE_TEST_CASE("sqrt(i) = sqrt2/2 + sqrt2/2 i, the document's sqrt2 + sqrt2 i squares to 4i, not i",
                    "[functions][sqrt][document]", HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -42,7 +42,7 @@ TEMPLATE_TEST_CASE("sqrt(i) = √2/2 + √2/2 i; the document's √2 + √2 i sq
     CHECK(s.w > 0);
 }
 
-TEMPLATE_TEST_CASE("sqrt branch rule: positive real part; −r gives +√r i; sqrt(0) = 0", "[functions][sqrt]",
+TEMPLATE_TEST_CASE("sqrt branch rule: positive real part, -r gives +sqrtr i, sqrt(0) = 0", "[functions][sqrt]",
                    HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -74,7 +74,7 @@ TEMPLATE_TEST_CASE("sqrt branch rule: positive real part; −r gives +√r i; sq
     CHECK(w_sq.ulps <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("sqrt just off the negative real axis: −1 + ε u keeps every digit", "[functions][sqrt]",
+TEMPLATE_TEST_CASE("sqrt just off the negative real axis: -1 + eps u keeps every digit", "[functions][sqrt]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -171,7 +171,7 @@ TEMPLATE_TEST_CASE("exp: exp(0) = 1, exp(log 1) = 1, exp(1) = e, e^w is kept", "
     CHECK(exp(Q{0, 0, dmin, 0}) == Q{0, 0, dmin, 1});
 }
 
-TEMPLATE_TEST_CASE("section 12: exp((θ/2) û) = cos θ/2 + û sin θ/2", "[functions][exp][document]",
+TEMPLATE_TEST_CASE("section 12: exp((theta/2) u) = cos theta/2 + u sin theta/2", "[functions][exp][document]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(31);
@@ -206,7 +206,7 @@ TEMPLATE_TEST_CASE("exp against the reference, including both sides of the small
     CHECK(w_cut.ulps <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("exp: overflow only where e^w does; NaN and infinite vectors", "[functions][exp][degenerate]",
+TEMPLATE_TEST_CASE("exp: overflow only where e^w does, NaN and infinite vectors", "[functions][exp][degenerate]",
                    HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -226,7 +226,7 @@ TEMPLATE_TEST_CASE("exp: overflow only where e^w does; NaN and infinite vectors"
 // ---------------------------------------------------------------------------------------------
 // log
 
-TEMPLATE_TEST_CASE("log: principal branch, log(−r) = ln r + πi, log(0) = −inf", "[functions][log]",
+TEMPLATE_TEST_CASE("log: principal branch, log(-r) = ln r + pii, log(0) = -inf", "[functions][log]",
                    HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -261,7 +261,7 @@ TEMPLATE_TEST_CASE("log of a unit quaternion near 1: the real part is ~0 to ulps
     CHECK(w.ulps <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("log against the reference over the whole exponent range; |vector_part(log q)| ≤ π",
+TEMPLATE_TEST_CASE("log against the reference over the whole exponent range, |vector_part(log q)| <= pi",
                    "[functions][log][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(42);
@@ -332,7 +332,7 @@ TEMPLATE_TEST_CASE("pow: special exponents and bases", "[functions][pow]", HAMIL
     CHECK(error_ulps(pow(q, 2.0), ref_::mul(ref(q), ref(q))) <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("pow agrees with products, inverse and sqrt; pow(q, ½) = sqrt(q)", "[functions][pow][identity][random]",
+TEMPLATE_TEST_CASE("pow agrees with products, inverse and sqrt, pow(q, 1/2) = sqrt(q)", "[functions][pow][identity][random]",
                    HAMILTON_ALL_REAL_TYPES) {
     using T = TestType;
     rng g(51);

@@ -66,7 +66,7 @@ bool glm_any_nan(const glm::qua<T, glm::defaultp>& g) {
 // ---------------------------------------------------------------------------------------------
 // Parity where GLM is right
 
-TEMPLATE_TEST_CASE("parity: * + − conjugate dot length inverse normalize agree with GLM", "[glm][parity][random]",
+TEMPLATE_TEST_CASE("parity: * + - conjugate dot length inverse normalize agree with GLM", "[glm][parity][random]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(101);
@@ -177,7 +177,7 @@ TEMPLATE_TEST_CASE("GLM wrong: glm::sqrt and glm::pow return NaN for negative re
     CHECK(error_ulps(sqrt(q9), ref_::sqrt(ref(q9))) <= ulps::transcendental);
 }
 
-TEMPLATE_TEST_CASE("GLM wrong: glm::sqrt/glm::pow lose the sign of w when w < −cos(½)|q| (the mirror root)",
+TEMPLATE_TEST_CASE("GLM wrong: glm::sqrt/glm::pow lose the sign of w when w < -cos(1/2)|q| (the mirror root)",
                    "[glm][glm_wrong][sqrt][pow]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;

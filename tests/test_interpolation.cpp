@@ -100,7 +100,7 @@ TEMPLATE_TEST_CASE("slerp and slerp_no_flip hit their endpoints exactly", "[inte
     }
 }
 
-TEMPLATE_TEST_CASE("slerp matches the long double reference at every angle, a ≈ b and a ≈ -b included",
+TEMPLATE_TEST_CASE("slerp matches the long double reference at every angle, a ~ b and a ~ -b included",
                    "[interpolation][slerp]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(2);
@@ -262,7 +262,7 @@ TEMPLATE_TEST_CASE("GLM's lerp is not a rotation and its spin-count slerp forget
     CHECK(arc(ref(spun), want) > 1.5);
 }
 
-TEMPLATE_TEST_CASE("nlerp stays on slerp's path, unit, shortest arc; nlerp_no_flip matches GLM's fastMix",
+TEMPLATE_TEST_CASE("nlerp stays on slerp's path, unit, shortest arc, nlerp_no_flip matches GLM's fastMix",
                    "[interpolation][nlerp]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(9);
@@ -286,7 +286,7 @@ TEMPLATE_TEST_CASE("nlerp stays on slerp's path, unit, shortest arc; nlerp_no_fl
     }
 }
 
-TEMPLATE_TEST_CASE("squad on evenly spaced keys along one arc is slerp; GLM's intermediate is 0 there",
+TEMPLATE_TEST_CASE("squad on evenly spaced keys along one arc is slerp, GLM's intermediate is 0 there",
                    "[interpolation][squad][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(10);
@@ -348,7 +348,7 @@ TEMPLATE_TEST_CASE("squad and squad_tangent agree with GLM on unevenly spaced ke
     }
 }
 
-TEST_CASE("squad is C1 across keys; a chain of slerps is not", "[interpolation][squad]") {
+TEST_CASE("squad is C1 across keys, a chain of slerps is not", "[interpolation][squad]") {
     // Derivative mismatch at the shared key k1 between segment (k0, k1) and segment (k1, k2), from
     // one-sided differences of step h: if the curve is C1 it shrinks like h (ratio 1/2 per halving);
     // a corner leaves it constant (ratio 1). Long double, so rounding is far below the signal.

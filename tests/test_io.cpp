@@ -705,7 +705,7 @@ TEST_CASE("the seed corpus: valid_* files parse and invalid_* files are rejected
 
 // --- GLM ------------------------------------------------------------------------------------
 
-TEST_CASE("GLM's to_string is lossy (printf %f); ours reads back the same bits", "[io][glm]") {
+TEST_CASE("GLM's to_string is lossy (printf %f), ours reads back the same bits", "[io][glm]") {
     // glm::to_string(quat) in gtx/string_cast prints each component with "%f": six decimals, so a
     // small rotation prints as the identity, and GLM has no parser to read text back at all.
     const quatd small{1e-7, 0, 0, 1};

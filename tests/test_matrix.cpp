@@ -83,7 +83,7 @@ TEMPLATE_TEST_CASE("matrix products apply the right factor first, like quaternio
 // ---------------------------------------------------------------------------------------------
 // to_mat3 / to_mat4
 
-TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double reference; orthonormal, det 1",
+TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double reference, orthonormal, det 1",
                    "[matrix][to_mat3][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(33);
@@ -108,7 +108,7 @@ TEMPLATE_TEST_CASE("to_mat3 agrees with GLM mat3_cast and the long double refere
     CHECK(hamilton::test::is_nan(to_mat3(quat<T>{0, 0, 0, 0}).data[0]));
 }
 
-TEMPLATE_TEST_CASE("to_mat3's vector-lane form gives the scalar form's bits; near-unit boundary and far q included",
+TEMPLATE_TEST_CASE("to_mat3's vector-lane form gives the scalar form's bits, near-unit boundary and far q included",
                    "[matrix][to_mat3]", HAMILTON_REAL_TYPES) {
     // float (and double with AVX) takes to_mat3_lanes where GNU vectors and SSE are there; the
     // scalar form is the same expressions one entry at a time, and is what constant evaluation runs.
@@ -151,7 +151,7 @@ TEMPLATE_TEST_CASE("to_mat3's vector-lane form gives the scalar form's bits; nea
     CHECK(agree(at_run_time(c2), m2));
 }
 
-TEMPLATE_TEST_CASE("to_mat3 of a drifted q is still a rotation; GLM mat3_cast of it is not",
+TEMPLATE_TEST_CASE("to_mat3 of a drifted q is still a rotation, GLM mat3_cast of it is not",
                    "[matrix][to_mat3][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     const quat<T> unit = normalize(quat<T>{T(0.3), T(-0.5), T(0.1), T(0.8)});
@@ -255,7 +255,7 @@ TEMPLATE_TEST_CASE("from_mat3 takes each of Shepperd's four candidates, with w >
     }
 }
 
-TEMPLATE_TEST_CASE("from_mat3 of a drifted or scaled matrix: a unit quaternion near the rotation; GLM's is not unit",
+TEMPLATE_TEST_CASE("from_mat3 of a drifted or scaled matrix: a unit quaternion near the rotation, GLM's is not unit",
                    "[matrix][from_mat3][glm]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(66);

@@ -125,7 +125,7 @@ TEMPLATE_TEST_CASE("every unit_* parameter is HAMILTON_ASSERT-checked", "[precon
     }
 }
 
-TEMPLATE_TEST_CASE("with assertions off, batch rotate of a non-unit q rotates by q / |q|; zero q gives NaN",
+TEMPLATE_TEST_CASE("with assertions off, batch rotate of a non-unit q rotates by q / |q|, zero q gives NaN",
                    "[preconditions][batch]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(505);
@@ -142,7 +142,7 @@ TEMPLATE_TEST_CASE("with assertions off, batch rotate of a non-unit q rotates by
     CHECK(all_nan);
 }
 
-TEMPLATE_TEST_CASE("with assertions off, rotate with a non-unit q is v + |q|² (R v - v), not a rotation",
+TEMPLATE_TEST_CASE("with assertions off, rotate with a non-unit q is v + |q|^2 (R v - v), not a rotation",
                    "[preconditions][rotation]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(131);

@@ -120,7 +120,7 @@ TEMPLATE_TEST_CASE("== is exact: -0 == 0, NaN != NaN, q != -q", "[quat]", HAMILT
 // ---------------------------------------------------------------------------------------------
 // The document's worked examples (sections 7 and 8)
 
-TEMPLATE_TEST_CASE("section 8: the six unit products and the axiom i² = j² = k² = ijk = −1", "[quat][document]",
+TEMPLATE_TEST_CASE("section 8: the six unit products and the axiom i^2 = j^2 = k^2 = ijk = -1", "[quat][document]",
                    HAMILTON_ALL_REAL_TYPES) {
     using Q = quat<TestType>;
     const Q one{}, i{1, 0, 0, 0}, j{0, 1, 0, 0}, k{0, 0, 1, 0};
@@ -139,7 +139,7 @@ TEMPLATE_TEST_CASE("section 8: the six unit products and the axiom i² = j² = k
     CHECK(2 * (3 * i + j) == 6 * i + 2 * j);
 }
 
-TEST_CASE("section 8: (1 − i + 2j)(j − k) = −2 − 2i − 2k, written with literals", "[quat][document][literals]") {
+TEST_CASE("section 8: (1 - i + 2j)(j - k) = -2 - 2i - 2k, written with literals", "[quat][document][literals]") {
     CHECK((1 - 1_i + 2_j) * (1_j - 1_k) == -2 - 2_i - 2_k);
     // The same in float, through the precision conversion.
     CHECK(quatf(1 - 1_i + 2_j) * quatf(1_j - 1_k) == quatf(-2 - 2_i - 2_k));
@@ -243,7 +243,7 @@ TEMPLATE_TEST_CASE("the product sums in its documented order, at run time as in 
         }
 }
 
-TEMPLATE_TEST_CASE("section 8: q q̄ = q̄ q = |q|², and the inverse formula q⁻¹ = q̄ / |q|²",
+TEMPLATE_TEST_CASE("section 8: q conj(q) = conj(q) q = |q|^2, and the inverse formula q^-1 = conj(q) / |q|^2",
                    "[quat][document][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(8);
@@ -269,7 +269,7 @@ TEMPLATE_TEST_CASE("section 8: q q̄ = q̄ q = |q|², and the inverse formula q�
     CHECK_THAT((inverse(quat<T>{0, 4, 0, 0})), is_exactly(quat<T>{0, T(-0.25), 0, 0}));
 }
 
-TEMPLATE_TEST_CASE("section 8: left division a⁻¹b and right division ab⁻¹ differ; a / b is right division",
+TEMPLATE_TEST_CASE("section 8: left division a^-1b and right division ab^-1 differ, a / b is right division",
                    "[quat][document][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -298,7 +298,7 @@ TEMPLATE_TEST_CASE("section 8: left division a⁻¹b and right division ab⁻¹ 
 // ---------------------------------------------------------------------------------------------
 // Identities on seeded random inputs, each side against the long double reference
 
-TEMPLATE_TEST_CASE("+ and − (unary and binary) are exact to one rounding", "[quat][random]", HAMILTON_REAL_TYPES) {
+TEMPLATE_TEST_CASE("+ and - (unary and binary) are exact to one rounding", "[quat][random]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(10);
     worst_error w;
@@ -350,7 +350,7 @@ TEMPLATE_TEST_CASE("distributivity p(q + r) = pq + pr and (q + r)p = qp + rp", "
     CHECK(w.ulps <= ulps::chained);
 }
 
-TEMPLATE_TEST_CASE("non-commutativity: pq − qp = 2 (v_p × v_q), and real scalars commute", "[quat][identity][random]",
+TEMPLATE_TEST_CASE("non-commutativity: pq - qp = 2 (v_p x v_q), and real scalars commute", "[quat][identity][random]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(13);
@@ -372,7 +372,7 @@ TEMPLATE_TEST_CASE("non-commutativity: pq − qp = 2 (v_p × v_q), and real scal
     CHECK(differ == n_random);
 }
 
-TEMPLATE_TEST_CASE("|pq| = |p||q|, (pq)⁻¹ = q⁻¹p⁻¹, conj(pq) = conj(q)conj(p)", "[quat][identity][random]",
+TEMPLATE_TEST_CASE("|pq| = |p||q|, (pq)^-1 = q^-1p^-1, conj(pq) = conj(q)conj(p)", "[quat][identity][random]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(14);
@@ -458,7 +458,7 @@ TEMPLATE_TEST_CASE("compound assignment agrees with the binary operators", "[qua
 // ---------------------------------------------------------------------------------------------
 // Scalars of any arithmetic type on either side
 
-TEMPLATE_TEST_CASE("scalars mix with quaternions on both sides of + − * / (int, float, double)", "[quat][scalar]",
+TEMPLATE_TEST_CASE("scalars mix with quaternions on both sides of + - * / (int, float, double)", "[quat][scalar]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     using Q = quat<T>;
@@ -495,12 +495,16 @@ TEMPLATE_TEST_CASE("scalars mix with quaternions on both sides of + − * / (int
 // ---------------------------------------------------------------------------------------------
 // length, normalize, inverse: no overflow or underflow anywhere in the type's range
 
-TEST_CASE("length of (1e30, 1e30, 0, 0) in float is 1.414e30, not inf; tiny values are not 0", "[quat][range]") {
-    const quatf big{1e30f, 1e30f, 0, 0};
+TEST_CASE("length of (1e30, 1e30, 0, 0) in float is 1.414e30, not inf, tiny values are not 0", "[quat][range]") {
+    // Inputs through opaque(): an overflow the compiler can see is poison under fast math.
+    const quatf big{opaque(1e30f), opaque(1e30f), 0, 0};
     CHECK(error_ulps(length(big), std::sqrt(2.0L) * 1e30L) <= ulps::arithmetic);
-    CHECK(length_squared(big) == std::numeric_limits<float>::infinity());  // documented: it may overflow
-    const quatf tiny{0, 0, 0, 1e-30f};
-    CHECK(length(tiny) == 1e-30f);
+    CHECK(hamilton::test::is_inf(length_squared(big)));  // documented: it may overflow
+    const quatf tiny{0, 0, 0, opaque(1e-30f)};
+    if (HAMILTON_TEST_FAST_MATH)  // clang's fast-math float sqrt goes through rsqrt: within an ulp
+        CHECK(error_ulps(length(tiny), static_cast<long double>(1e-30f)) <= 1);
+    else
+        CHECK(length(tiny) == 1e-30f);
     CHECK_THAT(normalize(tiny), is_exactly(quatf{0, 0, 0, 1}));
     CHECK_THAT((normalize(quatf{0, 1e-30f, 0, 0})), is_exactly(quatf{0, 1, 0, 0}));
     CHECK(error_ulps(normalize(big), quat<long double>{std::sqrt(0.5L), std::sqrt(0.5L), 0, 0}) <= ulps::division);

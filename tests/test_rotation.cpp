@@ -50,7 +50,7 @@ TEMPLATE_TEST_CASE("from_axis_angle is section 12's exponential of the normalize
     CHECK(all_nan(from_axis_angle(vx<T>(), T(NAN))));
 }
 
-TEST_CASE("section 14 as printed divides by sqrt(a²+b²+c²); the right divisor is sqrt(b²+c²+d²)",
+TEST_CASE("section 14 as printed divides by sqrt(a^2+b^2+c^2), the right divisor is sqrt(b^2+c^2+d^2)",
           "[rotation][axis_angle][document]") {
     // q = 2 (cos 0.6 + sin 0.6 (0.48, 0.6, 0.64)): a rotation by 1.2 rad, |q| = m' = 2.
     const double s = std::sin(0.6), c = std::cos(0.6);
@@ -74,7 +74,7 @@ TEST_CASE("section 14 as printed divides by sqrt(a²+b²+c²); the right divisor
     CHECK(error_ulps(2 * std::atan2(m, a / mp), 1.2L) <= ulps::transcendental);  // X = a/m', Y = m
 }
 
-TEMPLATE_TEST_CASE("to_axis_angle: angle in [0, π], axis flipped with -q, identity gives angle 0 about +x",
+TEMPLATE_TEST_CASE("to_axis_angle: angle in [0, pi], axis flipped with -q, identity gives angle 0 about +x",
                    "[rotation][axis_angle]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     const axis_angle<T> id = to_axis_angle(quat<T>{});
@@ -133,7 +133,7 @@ TEMPLATE_TEST_CASE("axis-angle round trips on seeded random input", "[rotation][
     HAMILTON_CHECK_WORSTS(ulps::transcendental, q_trip, angle_err, axis_err);
 }
 
-TEST_CASE("to_axis_angle keeps tiny angles in float; GLM's axis() does not", "[rotation][axis_angle][glm]") {
+TEST_CASE("to_axis_angle keeps tiny angles in float, GLM's axis() does not", "[rotation][axis_angle][glm]") {
     const vec3f axis{0.6f, 0.8f, 0.0f};
     for (const float angle : {1e-2f, 1e-3f, 1e-4f, 1e-5f, 1e-7f, 1e-20f, 1e-30f}) {
         INFO("angle " << angle);
@@ -198,7 +198,7 @@ TEMPLATE_TEST_CASE("rotate agrees with the sandwich q (0, v) q^-1, the matrix an
     HAMILTON_CHECK_WORSTS(ulps::division, fast, sandwich, matrix, glm_err, len);
 }
 
-TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q; rotate needs a unit q", "[rotation][rotate]",
+TEMPLATE_TEST_CASE("rotate_sandwich takes any non-zero q, rotate needs a unit q", "[rotation][rotate]",
                    HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(131);
@@ -318,7 +318,7 @@ TEMPLATE_TEST_CASE("from_to maps u to v along the shortest arc, on seeded random
     HAMILTON_CHECK_WORST(unit, ulps::arithmetic);
 }
 
-TEMPLATE_TEST_CASE("from_to is stable for parallel and antiparallel inputs; zero and NaN are defined",
+TEMPLATE_TEST_CASE("from_to is stable for parallel and antiparallel inputs, zero and NaN are defined",
                    "[rotation][from_to]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     const vec3<T> u = normalize(vec3<T>{1, 2, 3});
@@ -503,7 +503,7 @@ TEST_CASE("GLM quatLookAt is not a unit quaternion for a non-unit, vertical or n
 // ---------------------------------------------------------------------------------------------
 // angle_between, same_rotation
 
-TEMPLATE_TEST_CASE("angle_between: [0, π], q ≡ -q, full relative precision for tiny angles",
+TEMPLATE_TEST_CASE("angle_between: [0, pi], q = -q, full relative precision for tiny angles",
                    "[rotation][angle_between]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     rng g(41);
@@ -526,7 +526,7 @@ TEMPLATE_TEST_CASE("angle_between: [0, π], q ≡ -q, full relative precision fo
     CHECK(hamilton::test::is_nan(angle_between(quat<T>{}, quat<T>{T(NAN), 0, 0, 1})));
 }
 
-TEST_CASE("angle_between keeps a 1e-7 rad difference in float, where 2 acos(|a·b|) gives 0",
+TEST_CASE("angle_between keeps a 1e-7 rad difference in float, where 2 acos(|a.b|) gives 0",
           "[rotation][angle_between]") {
     const quatf a = normalize(quatf{0.1f, -0.7f, 0.3f, 0.6f});
     const quatf b = a * from_axis_angle(vec3f{0, 0, 1}, 1e-7f);
@@ -580,7 +580,7 @@ TEMPLATE_TEST_CASE("swing_twist: q == swing * twist, twist about the axis, swing
     HAMILTON_CHECK_WORSTS(ulps::division, recompose, twist_axis, swing_perp, swing_arc);
 }
 
-TEMPLATE_TEST_CASE("swing_twist: hand-built factors come back; degenerate cases are defined",
+TEMPLATE_TEST_CASE("swing_twist: hand-built factors come back, degenerate cases are defined",
                    "[rotation][swing_twist]", HAMILTON_REAL_TYPES) {
     using T = TestType;
     const quat<T> swing = from_axis_angle(vx<T>(), T(0.5)), twist = from_axis_angle(vz<T>(), T(0.7));
