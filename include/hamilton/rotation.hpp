@@ -74,8 +74,14 @@ template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
     // The common case, |q|² within near_unit of 1: no division; in vector lanes where they pay.
 #if HAMILTON_DETAIL_MAT3_LANES
-    if constexpr (detail::mat3_lanes_for<T>)
+    if constexpr (detail::mat3_lanes_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat3_lanes(q);
+    }
+#if !defined(__AVX__)
+    else if constexpr (detail::mat3_pairs_for<T>) {
+        if (!__builtin_is_constant_evaluated()) return detail::to_mat3_pairs(q);
+    }
+#endif
 #endif
     return detail::to_mat3_scalar(q);
 }
@@ -84,8 +90,14 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
 template <class T>
 HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>& translation = {}) noexcept {
 #if HAMILTON_DETAIL_MAT3_LANES
-    if constexpr (detail::mat3_lanes_for<T>)
+    if constexpr (detail::mat3_lanes_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat4_lanes(q, translation);
+    }
+#if !defined(__AVX__)
+    else if constexpr (detail::mat3_pairs_for<T>) {
+        if (!__builtin_is_constant_evaluated()) return detail::to_mat4_pairs(q, translation);
+    }
+#endif
 #endif
     return mat4<T>(to_mat3(q), translation);  // to_mat3's bits, in every build
 }

@@ -39,9 +39,11 @@
 #define HAMILTON_DETAIL_RESTRICT
 #define HAMILTON_DETAIL_NOINLINE
 #endif
-// The many-pairs kernels compute rotate()'s rounded, never fused products (see detail::rounded in
-// vec3.hpp) without its per-value asm, which would keep g++ from vectorizing them: g++ compiles
-// them with -ffp-contract=off (clang's default contraction stays within one statement).
+// The many-pairs kernels compute rotate()'s formula with every product rounded, never fused: one
+// product per statement (clang's default contraction stays within one statement), and g++ compiles
+// them with -ffp-contract=off (detail::rounded's per-value asm would keep g++ from vectorizing
+// them). So they are rotate()'s bits where rotate() is not contracted either; on FMA targets
+// rotate()'s plain products may fuse, and the two agree to a few ulps (test_batch).
 #if defined(__GNUC__) && !defined(__clang__)
 #define HAMILTON_DETAIL_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
 #else
@@ -190,8 +192,9 @@ void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy
 template <class T, class V>
 HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair_terms(V x, V y, V z, V w, V vx, V vy, V vz, V& ox, V& oy,
                                                           V& oz) noexcept {
-    // t = 2 (u × v); v' = v + w t + u × t, as rotation.hpp's rotate(), with its rounded (never
-    // fused) products, one per statement, so the results agree also where the target has FMA.
+    // t = 2 (u × v); v' = v + w t + u × t, in rotation.hpp's rotate()'s association, with each
+    // product rounded (never fused), one per statement, so that the vector loops and the scalar
+    // tail agree also where the target has FMA.
     const V ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
     const V tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
     const V wx = w * tx, wy = w * ty, wz = w * tz;

@@ -74,8 +74,8 @@ constexpr mat3<T> rotation_matrix(const quat<T>& q, T s) noexcept {
             vec3<T>{xz + wy, yz - wx, T(1) - (xx + yy)}};  // column 2: image of z
 }
 
-// For |q|² = n = 1 + d with |d| <= near_unit: s = 2 / n as 2 (2 - n) (2 - n is exact, Sterbenz), no
-// division.
+// For |q|² = n = 1 + d with |d| <= near_unit: s = 2 / n as 2 (2 - n), no division (2 - n is exact
+// for n >= 1, Sterbenz, and one rounding below 1).
 template <class T>
 constexpr T near_unit_two_over(T n) noexcept {
     return T(2) * (T(2) - n);
@@ -113,9 +113,10 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3_scalar(const quat<T>& q) noexce
 }
 
 // to_mat3 in vector lanes where GNU vectors and SSE are there: float in 16 bytes, double in 32
-// (AVX). The scalar form spends 9 + 9 scalar products and sums, and 6 shuffles to pack the results
-// for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9). Two lane forms, one per build,
-// so that to_mat3 and to_mat4 of a build share one and agree bit for bit:
+// (AVX; without AVX in pairs, below). The scalar form spends 9 + 9 scalar products and sums, and
+// 6 shuffles to pack the results for the stores (Zen 5, 1 Ki, g++ -O2: 3.6 ns against GLM's 2.9).
+// Two lane forms, one per build, so that to_mat3 and to_mat4 of a build share one and agree bit
+// for bit:
 // - with FMA, each group of four stored entries, [R00 R10 R20 R01] [R11 R21 R02 R12] R22, is formed
 //   where it is stored (mat3_lane_groups): more shuffles of q, but the sign products fold into the
 //   fused multiply-adds and nothing is repacked (Zen 5, 1 Ki, float to_mat3 2.1 ns against the
@@ -145,12 +146,13 @@ inline constexpr bool mat3_lanes_for = std::is_same_v<T, float>
                                        || std::is_same_v<T, double>
 #endif
     ;
-template <class T>
+// N lanes of T, loadable from any T-aligned address.
+template <class T, int N>
 struct mat3_lanes_of {
-    typedef T type __attribute__((vector_size(4 * sizeof(T)), aligned(sizeof(T))));
+    typedef T type __attribute__((vector_size(N * sizeof(T)), aligned(sizeof(T))));
 };
 template <class T>
-using mat3_v4 = typename mat3_lanes_of<T>::type;
+using mat3_v4 = typename mat3_lanes_of<T, 4>::type;
 
 // Where both lane forms start: q's lanes (x y z w), h = (x² + y², ., z² + w², .) and
 // rotation_norm(q) in every lane of n.
@@ -204,7 +206,7 @@ HAMILTON_DETAIL_INLINE bool mat3_lane_groups(const quat<T>& q, mat3_v4<T>& c0, m
 #else
 // The entries of to_mat3(q) when |q|² is near 1 as three vectors: the diagonal d = (R00, R11, R22),
 // the scaled off-diagonal sums p = (R10, R21, R02) and differences m = (R01, R12, R20); lane 3 of
-// each is junk. False (and nothing formed) otherwise. From u = (y, z, x, w) and r = (z, x, y, w):
+// each is +0. False (and nothing formed) otherwise. From u = (y, z, x, w) and r = (z, x, y, w):
 // the products v u = (xy, yz, zx), w r = (wz, wx, wy), and u² + r² = (y² + z², z² + x², x² + y²).
 template <class T>  // a template, so that quat and mat3 need only be complete where it is used
 HAMILTON_DETAIL_INLINE bool mat3_lane_parts(const quat<T>& q, mat3_v4<T>& d, mat3_v4<T>& p, mat3_v4<T>& m) noexcept {
@@ -212,9 +214,10 @@ HAMILTON_DETAIL_INLINE bool mat3_lane_parts(const quat<T>& q, mat3_v4<T>& d, mat
     const mat3_lane_start<T> l = lane_start(q);
     const v4 v = l.v, n = l.n;
     if (!is_near_unit(n[0])) return false;
-    // Lane 3 of the constants is 0: g++ 12 builds a uniform vector constant from a scalar load and
-    // a shuffle (SSE2), and lane 3 of the results is junk anyway.
-    const v4 two = {T(2), T(2), T(2), T(0)}, one = {T(1), T(1), T(1), T(0)};
+    // Lane 3 of the constants is not the others' (g++ 12 builds a uniform vector constant from a
+    // scalar load and a shuffle, SSE2), and chosen so that lane 3 of s, d, p and m is +0 (s:
+    // -0 (-0 - n) with n near 1), which to_mat4 stores as its bottom row.
+    const v4 two = {T(2), T(2), T(2), -T(0)}, one = {T(1), T(1), T(1), T(0)};
     const v4 s = two * (two - n);  // near_unit_two_over
     const v4 u = __builtin_shufflevector(v, v, 1, 2, 0, 3);
     const v4 r = __builtin_shufflevector(v, v, 2, 0, 1, 3);
@@ -251,6 +254,100 @@ HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
     return out;
 }
 
+#if !defined(__AVX__)
+// double without AVX, in 16-byte pairs: a 4-lane double vector split into SSE2 halves cost more
+// than it saved (Zen 5, 1 Ki, to_mat3 38 ns with g++ 12 -O2 and 3.7 with clang 14, against the
+// scalar form's 3.6). From lo = (x, y), hi = (z, w), ls = (y, x) and hs = (-w, z), six pair
+// products give the twelve products the off-diagonal sums need, already in the lanes they are
+// summed in: p = (R01, R10), m = (R12, R21), e = (R20, R02), with d = (R00, R11) and r = R22 from
+// the squares; then 4 shuffles make the stored pairs (to_mat3 3.1-3.4 ns against 3.6, to_mat4
+// 3.5-3.7 against 3.8-4.0, g++ and clang -O2). The entries are scaled_rotation_matrix's
+// expressions, operand for operand (x y - w z as x y + (-z w), exact), so the bits are the
+// scalar form's.
+template <class T>
+inline constexpr bool mat3_pairs_for = std::is_same_v<T, double>;
+template <class T>
+using mat3_v2 = typename mat3_lanes_of<T, 2>::type;
+template <class T>
+struct mat3_pair_parts {
+    mat3_v2<T> d, p, m, e, r;  // (R00, R11), (R01, R10), (R12, R21), (R20, R02), (R22, R22)
+};
+// False (and nothing formed) when |q|² is not near 1.
+template <class T>  // a template, so that quat need only be complete where it is used
+HAMILTON_DETAIL_INLINE bool mat3_pairs(const quat<T>& q, mat3_pair_parts<T>& o) noexcept {
+    static_assert(sizeof(quat<T>) == 4 * sizeof(T), "packed x, y, z, w");
+    typedef mat3_v2<T> v2;
+    v2 lo, hi;  // (x, y), (z, w)
+    std::memcpy(&lo, &q.x, sizeof lo);
+    std::memcpy(&hi, &q.z, sizeof hi);
+    const v2 sign = {T(-1), T(1)};
+    const v2 ls = __builtin_shufflevector(lo, lo, 1, 0);         // y, x
+    const v2 hs = __builtin_shufflevector(hi, hi, 1, 0) * sign;  // -w, z
+    const v2 tl = lo * lo, th = hi * hi;                          // xx, yy and zz, ww
+    const v2 tls = ls * ls;                                       // yy, xx
+    const v2 h = tl + tls;                                        // xx + yy in both lanes
+    const v2 n = h + (th + __builtin_shufflevector(th, th, 1, 0));  // rotation_norm(q) in both lanes
+    if (!is_near_unit(n[0])) return false;
+    const v2 one = {T(1), T(1)}, two = {T(2), T(2)};
+    const v2 s = two * (two - n);  // near_unit_two_over
+    const v2 a = lo * ls, b = hi * hs;  // xy, yx and -zw, wz
+    const v2 c = lo * hs, e = ls * hi;  // -xw, yz and yz, xw
+    const v2 f = lo * hi, g = ls * hs;  // xz, yw and -yw, xz
+    o.d = one - s * (tls + __builtin_shufflevector(th, th, 0, 0));  // 1 - s (yy + zz), 1 - s (xx + zz)
+    o.p = s * (a + b);
+    o.m = s * (c + e);
+    o.e = s * (f + g);
+    o.r = one - s * h;
+    return true;
+}
+
+template <class T>  // mat3_pairs_for<T>
+HAMILTON_DETAIL_INLINE mat3<T> to_mat3_pairs(const quat<T>& q) noexcept {
+    static_assert(sizeof(mat3<T>) == 9 * sizeof(T), "9 packed entries");
+    typedef mat3_v2<T> v2;
+    mat3_pair_parts<T> o = {};  // initialized for g++'s -Wmaybe-uninitialized; costs nothing
+    if (!mat3_pairs(q, o)) return to_mat3_far(q);
+    const v2 k[4] = {__builtin_shufflevector(o.d, o.p, 0, 3),   // R00 R10
+                     __builtin_shufflevector(o.e, o.p, 0, 2),   // R20 R01
+                     __builtin_shufflevector(o.d, o.m, 1, 3),   // R11 R21
+                     __builtin_shufflevector(o.e, o.m, 1, 2)};  // R02 R12
+    mat3<T> out;
+    std::memcpy(out.data, k, sizeof k);
+    out.data[8] = o.r[0];
+    return out;
+}
+
+template <class T>  // mat3_pairs_for<T>
+HAMILTON_DETAIL_INLINE mat4<T> to_mat4_pairs(const quat<T>& q, const vec3<T>& t) noexcept {
+    static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "16 packed entries");
+    typedef mat3_v2<T> v2;
+    const v2 zero = {};
+    v2 k[8];
+    mat3_pair_parts<T> o = {};  // as in to_mat3_pairs
+    if (mat3_pairs(q, o)) {
+        k[0] = __builtin_shufflevector(o.d, o.p, 0, 3);     // R00 R10
+        k[1] = __builtin_shufflevector(o.e, zero, 0, 2);    // R20 0
+        k[2] = __builtin_shufflevector(o.p, o.d, 0, 3);     // R01 R11
+        k[3] = __builtin_shufflevector(o.m, zero, 1, 2);    // R21 0
+        k[4] = __builtin_shufflevector(o.e, o.m, 1, 2);     // R02 R12
+        k[5] = __builtin_shufflevector(o.r, zero, 0, 2);    // R22 0
+    } else {
+        const mat3<T> f = to_mat3_far(q);
+        k[0] = v2{f.data[0], f.data[1]};
+        k[1] = v2{f.data[2], T(0)};
+        k[2] = v2{f.data[3], f.data[4]};
+        k[3] = v2{f.data[5], T(0)};
+        k[4] = v2{f.data[6], f.data[7]};
+        k[5] = v2{f.data[8], T(0)};
+    }
+    k[6] = v2{t.x, t.y};
+    k[7] = v2{t.z, T(1)};
+    mat4<T> out;
+    std::memcpy(out.data, k, sizeof k);
+    return out;
+}
+#endif
+
 // to_mat4(q, t) from the same lanes as to_mat3: the columns [R00 R10 R20 0] [R01 R11 R21 0]
 // [R02 R12 R22 0] [t 1], and the far path's matrix loaded into the same vectors, so both paths
 // meet in registers and the matrix is written once by 4 vector stores (a mat4 built from the mat3
@@ -260,12 +357,12 @@ HAMILTON_DETAIL_INLINE mat4<T> to_mat4_lanes(const quat<T>& q, const vec3<T>& t)
     static_assert(sizeof(mat4<T>) == 16 * sizeof(T), "16 packed entries");
     typedef mat3_v4<T> v4;
     v4 k0, k1, k2;
+#if defined(__FMA__)
     // Lane 3 cleared by a bit mask (a zero lane written as a shuffle became an extract and an
     // insert per column).
     typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
     typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
     const u4 keep = {-1, -1, -1, 0};
-#if defined(__FMA__)
     v4 c0 = {}, c1 = {};  // as in to_mat3_lanes
     T r22 = 0;
     if (mat3_lane_groups(q, c0, c1, r22)) {
@@ -277,13 +374,11 @@ HAMILTON_DETAIL_INLINE mat4<T> to_mat4_lanes(const quat<T>& q, const vec3<T>& t)
 #else
     v4 d = {}, p = {}, m = {};  // as in to_mat3_lanes
     if (mat3_lane_parts(q, d, p, m)) {
-        const v4 dp = __builtin_shufflevector(d, p, 0, 4, 1, 5);  // R00 R10 R11 R21
-        const v4 c0 = __builtin_shufflevector(dp, m, 0, 1, 6, 7);  // R00 R10 R20 .
-        const v4 c1 = __builtin_shufflevector(__builtin_shufflevector(m, d, 0, 4, 1, 5), dp, 0, 3, 7, 7);  // R01 R11 R21 .
-        const v4 c2 = __builtin_shufflevector(__builtin_shufflevector(p, m, 2, 2, 5, 5), d, 0, 2, 6, 7);  // R02 R12 R22 .
-        k0 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c0) & keep);
-        k1 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c1) & keep);
-        k2 = __builtin_bit_cast(v4, __builtin_bit_cast(u4, c2) & keep);
+        // Lane 3 from a lane 3 of d, p or m, which is +0: no masks.
+        const v4 dp = __builtin_shufflevector(d, p, 0, 4, 1, 5);                             // R00 R10 R11 R21
+        k0 = __builtin_shufflevector(dp, m, 0, 1, 6, 7);                                     // R00 R10 R20 0
+        k1 = __builtin_shufflevector(__builtin_shufflevector(m, d, 0, 4, 1, 5), p, 0, 3, 5, 7);  // R01 R11 R21 0
+        k2 = __builtin_shufflevector(__builtin_shufflevector(p, m, 2, 2, 5, 5), d, 0, 2, 6, 7);  // R02 R12 R22 0
     } else {
 #endif
         const mat3<T> f = to_mat3_far(q);
