@@ -82,8 +82,10 @@ void rotate_about(const quat<T>& unit_q, const vec3<T>& center, const T* in_x, c
 }
 
 /// out[i] = rotate(unit_q[i], in[i]) for i < n, the same formula and so the same results as the
-/// single-point rotate(), bit for bit. in == out is allowed; otherwise out overlaps neither in nor
-/// unit_q. Each unit_q[i] is HAMILTON_ASSERT-checked (a separate loop, gone when assertions are off).
+/// single-point rotate(), bit for bit where rotate() is not contracted (the kernels never fuse; on
+/// FMA targets rotate()'s products may, and the two agree to a few ulps). in == out is allowed;
+/// otherwise out overlaps neither in nor unit_q. Each unit_q[i] is HAMILTON_ASSERT-checked (a
+/// separate loop, gone when assertions are off).
 template <class T>
 void rotate(const quat<T>* unit_q, const vec3<T>* in, vec3<T>* out, std::size_t n) noexcept {
     for (std::size_t i = 0; i < n; ++i) {
