@@ -227,21 +227,23 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
         const vec3<T>* in = in_buf.data() + 1;
         vec3<T>* out = out_buf.data() + 1;
         rotate(q, in, out, n);
-        bool bitwise = true;
+        bool bitwise = true, exact_bits = true;
         double worst_ref = 0, worst_single = 0;
         for (std::size_t i = 0; i < n; ++i) {
             bitwise = bitwise && same(out[i], rotate(q[i], in[i]), length(ref(in[i])));
+            exact_bits = exact_bits && same_bits(out[i], rotate(q[i], in[i]));
             worst_ref = std::max(worst_ref, ulps_of(out[i], ref_rotate(q[i], in[i]), length(ref(in[i]))));
             worst_single = std::max(worst_single, ulps_of(out[i], ref(rotate(q[i], in[i])), length(ref(in[i]))));
         }
-        if (HAMILTON_TEST_FMA) {
-            // FMA builds: rotate() uses plain products (so a loop of it vectorizes) and the compiler
-            // contracts them differently in the kernel's vector loop and in the inlined single call
-            // (more than contraction_ulps at n = 1000): both are within ulps::arithmetic of the exact
-            // rotation (worst_ref below), so within twice that of each other (README "FMA").
-            CHECK(worst_single <= 2 * ulps::arithmetic);
+        if (HAMILTON_TEST_ROTATE_EXACT && !fast_math) {
+            // The kernels run rotate()'s formula (rotate_terms), fused in the same fixed order on FMA
+            // targets: the same bits, not merely within contraction_ulps.
+            CHECK(exact_bits);
+        } else if (HAMILTON_TEST_ROTATE_EXACT) {
+            CHECK(bitwise);  // fast math: within reassociation_ulps
         } else {
-            CHECK(bitwise);
+            // FMA left to the compiler: both within ulps::arithmetic of the rotation (worst_ref).
+            CHECK(worst_single <= 2 * ulps::arithmetic);
         }
         if (fast_math) {
             // Fast math (recip: g++ normalizes float with rsqrt + one Newton step): random_unit's
@@ -257,9 +259,13 @@ TEMPLATE_TEST_CASE("batch rotate of many pairs equals rotate(q[i], v[i]) bitwise
 
         std::vector<vec3<T>> p(in, in + n);
         rotate(q, p.data(), p.data(), n);
-        bool ok = true;
-        for (std::size_t i = 0; i < n; ++i) ok = ok && same(p[i], out[i], length(ref(in[i])));
+        bool ok = true, ok_bits = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            ok = ok && same(p[i], out[i], length(ref(in[i])));
+            ok_bits = ok_bits && same_bits(p[i], out[i]);
+        }
         CHECK(ok);
+        if (HAMILTON_TEST_ROTATE_EXACT && !fast_math) CHECK(ok_bits);
     }
 }
 

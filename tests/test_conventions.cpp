@@ -76,14 +76,13 @@ TEMPLATE_TEST_CASE("convention 4: q and -q are the same rotation, == does not id
     for (int n = 0; n < 100; ++n) {
         const quat<T> q = random_unit<T>(g);
         const vec3<T> v = random_vec3<T>(g);
-        if (HAMILTON_TEST_FMA) {
-            // FMA: the two inlined copies may fuse a different product of each sum (a b + c d as
-            // fma(a, b, c d) or fma(c, d, a b)), so q and -q agree to a few roundings, not bitwise
-            // (clang -ffp-contract=fast, double).
-            const vec3<T> r = rotate(q, v);
-            CHECK(error_ulps(rotate(-q, v), vec3<long double>{r.x, r.y, r.z}) <= ulps::arithmetic);
-        } else {
+        // Bitwise also on FMA targets: rotate() fuses in one fixed order, each fma's product one
+        // component of q times one of v or t, which negating q leaves exactly as it was.
+        if (HAMILTON_TEST_ROTATE_EXACT) {
             CHECK(rotate(-q, v) == rotate(q, v));
+        } else {
+            const vec3<T> r = rotate(q, v);  // FMA left to the compiler: two copies may fuse differently
+            CHECK(error_ulps(rotate(-q, v), vec3<long double>{r.x, r.y, r.z}) <= ulps::arithmetic);
         }
         CHECK(to_mat3(-q) == to_mat3(q));
         CHECK(q != -q);

@@ -26,6 +26,16 @@ constexpr std::array<named_system, 6> presets{{{"unity", coordinate_systems::uni
 template <class T>
 bool exactly(const vec3<T>& a, const vec3<T>& b) { return a == b; }
 
+// Whether the signed permutation matrix m keeps the axes in cyclic order (its permutation is even:
+// the determinant of |m| is +1), whatever its signs.
+template <class T>
+bool cyclic_order(const mat3<T>& m) {
+    mat3<T> a;
+    for (std::size_t r = 0; r < 3; ++r)
+        for (std::size_t c = 0; c < 3; ++c) a(r, c) = std::fabs(m(r, c));
+    return determinant(a) > T(0);
+}
+
 }  // namespace
 
 TEST_CASE("the presets have the documented axes and handedness", "[frames]") {
@@ -102,11 +112,13 @@ TEMPLATE_TEST_CASE("converted rotations move converted points exactly as the ori
                 const quat<T> qb = convert(q, a.system, b.system);
                 const vec3<T> pb = convert(p, a.system, b.system);
                 // Exact: the conversion only moves and negates components, and rotate's formula is
-                // built from two-term cross products, which commute exactly with that.
-                if (HAMILTON_TEST_FMA || HAMILTON_TEST_FAST_MATH) {
-                    // FMA and fast-math builds: rotate() uses plain products so its loops vectorize,
-                    // and each cross product a b - c d may contract to fma(a, b, -c d), on the
-                    // permuted components differently: equal to a few roundings of |p|.
+                // built from two-term cross products, which commute exactly with that. With FMA
+                // (rotate() fuses one product of each cross product in a fixed order) only while the
+                // axes keep their cyclic order: a swap of two axes (Unity <-> Blender) turns
+                // fma(a, b, -(c d)) into fma(c, d, -(a b)), a different rounding of the same value.
+                const bool cyclic = cyclic_order(basis_change<T>(a.system, b.system));
+                if (HAMILTON_TEST_FAST_MATH || !HAMILTON_TEST_ROTATE_EXACT || (HAMILTON_TEST_FMA && !cyclic)) {
+                    // Equal to a few roundings of |p|.
                     CHECK(error_ulps_of(quat<T>(rotate(qb, pb), T(0)),
                                         quat<long double>(ref(convert(rotate(q, p), a.system, b.system)), 0),
                                         length(ref(p))) <= ulps::arithmetic);

@@ -81,9 +81,8 @@ void rotate_about(const quat<T>& unit_q, const vec3<T>& center, const T* in_x, c
                          in_y, in_z, out_x, out_y, out_z, n);
 }
 
-/// out[i] = rotate(unit_q[i], in[i]) for i < n, the same formula and so the same results as the
-/// single-point rotate(), bit for bit where rotate() is not contracted (the kernels never fuse; on
-/// FMA targets rotate()'s products may, and the two agree to a few ulps). in == out is allowed;
+/// out[i] = rotate(unit_q[i], in[i]) for i < n: rotate()'s formula, so its results bit for bit
+/// (on FMA targets both are fused in the same fixed order). in == out is allowed;
 /// otherwise out overlaps neither in nor unit_q. Each unit_q[i] is HAMILTON_ASSERT-checked (a
 /// separate loop, gone when assertions are off).
 template <class T>

@@ -18,6 +18,7 @@
 #include "mat4.hpp"
 #include "quat.hpp"
 #include "vec3.hpp"
+#include "detail/rotate_terms.hpp"
 #include "detail/rotation_impl.hpp"
 
 namespace hamilton {
@@ -36,7 +37,9 @@ quat<T> from_axis_angle(const vec3<T>& axis, S angle_rad) noexcept {
 }
 
 /// q v q^-1 for a unit q, in the fast form t = 2 (u × v), v' = v + w t + u × t (u = vector_part(q)):
-/// 15 multiplies and 15 adds. The rotate contract (shared by every rotate and rotate_about here and
+/// 15 multiplies and 15 adds; where the target announces FMA, explicit fused multiply-adds in one
+/// fixed order (detail/rotate_terms.hpp), so every copy, rotate(-q, v) included, gives the same bits
+/// (constant evaluation rounds every product). The rotate contract (shared by every rotate and rotate_about here and
 /// in batch.hpp): unit_q must be unit (|‖q‖² - 1| <= 64 ε_float for every T, HAMILTON_ASSERT-checked;
 /// NaN passes).
 /// For a non-unit q it would be v + |q|² (q̂ v q̂^-1 - v), neither the rotation nor a scaled
@@ -45,9 +48,17 @@ quat<T> from_axis_angle(const vec3<T>& axis, S angle_rad) noexcept {
 template <class T>
 constexpr vec3<T> rotate(const quat<T>& unit_q, const vec3<T>& v) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
-    const vec3<T> u{unit_q.x, unit_q.y, unit_q.z};
-    const vec3<T> t = T(2) * cross(u, v);
-    return v + unit_q.w * t + cross(u, t);
+    vec3<T> r;
+#if HAMILTON_DETAIL_FMA
+    if constexpr (detail::rotate_fused_for<T>) {
+        if (!__builtin_is_constant_evaluated()) {
+            detail::rotate_terms_fused<T>(unit_q.x, unit_q.y, unit_q.z, unit_q.w, v.x, v.y, v.z, r.x, r.y, r.z);
+            return r;
+        }
+    }
+#endif
+    detail::rotate_terms_rounded<T>(unit_q.x, unit_q.y, unit_q.z, unit_q.w, v.x, v.y, v.z, r.x, r.y, r.z);
+    return r;
 }
 
 /// Section 13 as written: the vector part of q (0, v) q^-1, valid for any non-zero q (not only
@@ -76,12 +87,9 @@ HAMILTON_DETAIL_INLINE constexpr mat3<T> to_mat3(const quat<T>& q) noexcept {
 #if HAMILTON_DETAIL_MAT3_LANES
     if constexpr (detail::mat3_lanes_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat3_lanes(q);
-    }
-#if !defined(__AVX__)
-    else if constexpr (detail::mat3_pairs_for<T>) {
+    } else if constexpr (detail::mat3_pairs_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat3_pairs(q);
     }
-#endif
 #endif
     return detail::to_mat3_scalar(q);
 }
@@ -92,12 +100,9 @@ HAMILTON_DETAIL_INLINE constexpr mat4<T> to_mat4(const quat<T>& q, const vec3<T>
 #if HAMILTON_DETAIL_MAT3_LANES
     if constexpr (detail::mat3_lanes_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat4_lanes(q, translation);
-    }
-#if !defined(__AVX__)
-    else if constexpr (detail::mat3_pairs_for<T>) {
+    } else if constexpr (detail::mat3_pairs_for<T>) {
         if (!__builtin_is_constant_evaluated()) return detail::to_mat4_pairs(q, translation);
     }
-#endif
 #endif
     return mat4<T>(to_mat3(q), translation);  // to_mat3's bits, in every build
 }

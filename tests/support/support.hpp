@@ -52,6 +52,17 @@
 #else
 #define HAMILTON_TEST_FMA 0
 #endif
+// HAMILTON_TEST_ROTATE_FUSED: rotate()'s formula is written in explicit fused multiply-adds
+// (rotate_terms.hpp: targets that announce FMA to g++ or clang), so no copy of it is contracted
+// differently from another; where the target has no FMA nothing contracts either. Either way
+// rotate(-q, v) == rotate(q, v) bitwise and the pairs batch is rotate()'s bits. Only a target with
+// FMA that announces it otherwise (HAMILTON_TEST_FMA without this) is left to the compiler.
+#if (defined(__FMA__) || defined(__ARM_FEATURE_FMA)) && (defined(__GNUC__) || defined(__clang__))
+#define HAMILTON_TEST_ROTATE_FUSED 1
+#else
+#define HAMILTON_TEST_ROTATE_FUSED 0
+#endif
+#define HAMILTON_TEST_ROTATE_EXACT (HAMILTON_TEST_ROTATE_FUSED || !HAMILTON_TEST_FMA)
 
 namespace hamilton::test {
 

@@ -53,12 +53,6 @@
 #else
 #define HAMILTON_DETAIL_ANIM_VECTORIZE
 #endif
-// As batch.hpp's pairs kernels: g++ compiles rotate_pair without contraction (see rotate_pair).
-#if defined(__GNUC__) && !defined(__clang__)
-#define HAMILTON_DETAIL_ANIM_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
-#else
-#define HAMILTON_DETAIL_ANIM_NO_CONTRACT
-#endif
 
 namespace hamilton {
 
@@ -1072,12 +1066,12 @@ HAMILTON_DETAIL_ANIM_NOINLINE void slerp_kernel(const A a, const B b, const W t,
     }
 }
 
-// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_pair's expressions
+// rotate(q[i], v[i]) with every array separate (structure of arrays): rotate_terms
 // (the same bits), in the widest GNU vectors where there are, else per element. Each input vector
 // is pinned: g++'s znver3 tuning (what -march=native picks on Zen 3 to 5) otherwise re-reads it at
 // every use, 23 loads per 16 pairs instead of 7 (2.8x slower where the loads split cache lines).
 template <class T>
-HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
+HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
     const T* HAMILTON_DETAIL_ANIM_RESTRICT qx, const T* HAMILTON_DETAIL_ANIM_RESTRICT qy,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT qz, const T* HAMILTON_DETAIL_ANIM_RESTRICT qw,
     const T* HAMILTON_DETAIL_ANIM_RESTRICT ix, const T* HAMILTON_DETAIL_ANIM_RESTRICT iy,
@@ -1098,7 +1092,7 @@ HAMILTON_DETAIL_ANIM_NO_CONTRACT HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs
             const v4 x = get(qx + i), y = get(qy + i), z = get(qz + i), w = get(qw + i);
             const v4 vx = get(ix + i), vy = get(iy + i), vz = get(iz + i);
             v4 rx, ry, rz;
-            rotate_pair_terms<T>(x, y, z, w, vx, vy, vz, rx, ry, rz);
+            rotate_terms<T>(x, y, z, w, vx, vy, vz, rx, ry, rz);
             std::memcpy(ox + i, &rx, sizeof rx);
             std::memcpy(oy + i, &ry, sizeof ry);
             std::memcpy(oz + i, &rz, sizeof rz);

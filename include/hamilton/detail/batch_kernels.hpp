@@ -25,6 +25,7 @@
 #include "../vec3.hpp"
 #include "batch_avx512.hpp"
 #include "batch_point_map.hpp"
+#include "rotate_terms.hpp"
 
 // __restrict is honoured on a function's own parameters; g++ forgets it once the function is inlined
 // into a caller whose pointers are not restrict, so the kernels are kept out of line (one call per
@@ -39,17 +40,6 @@
 #define HAMILTON_DETAIL_RESTRICT
 #define HAMILTON_DETAIL_NOINLINE
 #endif
-// The many-pairs kernels compute rotate()'s formula with every product rounded, never fused: one
-// product per statement (clang's default contraction stays within one statement), and g++ compiles
-// them with -ffp-contract=off (detail::rounded's per-value asm would keep g++ from vectorizing
-// them). So they are rotate()'s bits where rotate() is not contracted either; on FMA targets
-// rotate()'s plain products may fuse, and the two agree to a few ulps (test_batch).
-#if defined(__GNUC__) && !defined(__clang__)
-#define HAMILTON_DETAIL_NO_CONTRACT __attribute__((optimize("fp-contract=off")))
-#else
-#define HAMILTON_DETAIL_NO_CONTRACT
-#endif
-
 namespace hamilton {
 
 namespace detail {
@@ -186,33 +176,17 @@ void dispatch_soa(const F f, const T* ix, const T* iy, const T* iz, T* ox, T* oy
     map_soa_general(f, ix, iy, iz, ox, oy, oz, n);
 }
 
-// Many pairs: out[i] = rotate(q[i], in[i]), the quaternion fast form written out component by
-// component in the same association as rotate() so that the results are the same.
-// V: T, or a GNU vector of T (the vector kernels below run the same expressions lane by lane).
-template <class T, class V>
-HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair_terms(V x, V y, V z, V w, V vx, V vy, V vz, V& ox, V& oy,
-                                                          V& oz) noexcept {
-    // t = 2 (u × v); v' = v + w t + u × t, in rotation.hpp's rotate()'s association, with each
-    // product rounded (never fused), one per statement, so that the vector loops and the scalar
-    // tail agree also where the target has FMA.
-    const V ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
-    const V tx = T(2) * (ax - bx), ty = T(2) * (ay - by), tz = T(2) * (az - bz);
-    const V wx = w * tx, wy = w * ty, wz = w * tz;
-    const V cx = y * tz, dx = z * ty, cy = z * tx, dy = x * tz, cz = x * ty, dz = y * tx;
-    ox = vx + wx + (cx - dx);
-    oy = vy + wy + (cy - dy);
-    oz = vz + wz + (cz - dz);
-}
+// Many pairs: out[i] = rotate(q[i], in[i]) by rotate_terms, rotate()'s own formula (the same bits,
+// fused in the same order where the target has FMA).
 template <class T>
-HAMILTON_DETAIL_NO_CONTRACT inline void rotate_pair(const quat<T>& q, T vx, T vy, T vz, T& ox, T& oy, T& oz) noexcept {
-    rotate_pair_terms<T>(q.x, q.y, q.z, q.w, vx, vy, vz, ox, oy, oz);
+HAMILTON_DETAIL_INLINE void rotate_pair(const quat<T>& q, T vx, T vy, T vz, T& ox, T& oy, T& oz) noexcept {
+    rotate_terms<T>(q.x, q.y, q.z, q.w, vx, vy, vz, ox, oy, oz);
 }
 
 // Four float pairs in SSE lanes where there is no AVX (g++ leaves the array-of-structs loop scalar
 // at -O2: 2.8 ns a pair against 1.8): the quaternions transposed into x, y, z, w, the three vectors
-// of four points into vx, vy, vz, rotate_pair's expressions on them (the same bits: without FMA
-// nothing contracts), and the results interleaved back. Reads every input before the first store,
-// so src may be dst (in place). With AVX the compilers' own loops are faster (measured).
+// of four points into vx, vy, vz, rotate_terms on them (the same bits), and the results
+// interleaved back. Reads every input before the first store, so src may be dst (in place). With AVX the compilers' own loops are faster (measured).
 #if defined(__SSE2__) && !defined(__AVX__) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
     !defined(HAMILTON_NO_GNU_VECTORS)
 #if __has_builtin(__builtin_shufflevector)
@@ -292,18 +266,19 @@ HAMILTON_DETAIL_INLINE void store_groups(Q* out, const V& x, const V& y, const V
     std::memcpy(static_cast<void*>(out + 2 * per), &r2, sizeof r2);
     std::memcpy(static_cast<void*>(out + 3 * per), &r3, sizeof r3);
 }
-// One pass of the array-of-structs pairs kernels: the quaternions by load_groups and the 3 N floats
-// of their N points as three vectors; and the three result vectors back (every load before any store).
-template <class V, class Q>
-HAMILTON_DETAIL_INLINE void load_pairs(const Q* q, const float* src, V& x, V& y, V& z, V& w, V& a0, V& a1,
+// One pass of the array-of-structs pairs kernels: the quaternions by load_groups and the 3 N
+// coordinates of their N points as three vectors; and the three result vectors back (every load
+// before any store).
+template <class V, class Q, class T>
+HAMILTON_DETAIL_INLINE void load_pairs(const Q* q, const T* src, V& x, V& y, V& z, V& w, V& a0, V& a1,
                                        V& a2) noexcept {
-    constexpr std::size_t n = sizeof(V) / sizeof(float);
+    constexpr std::size_t n = sizeof(V) / sizeof(T);
     load_groups(q, x, y, z, w);
     std::memcpy(&a0, src, sizeof a0), std::memcpy(&a1, src + n, sizeof a1), std::memcpy(&a2, src + 2 * n, sizeof a2);
 }
-template <class V>
-HAMILTON_DETAIL_INLINE void store_three(float* dst, const V& o0, const V& o1, const V& o2) noexcept {
-    constexpr std::size_t n = sizeof(V) / sizeof(float);
+template <class V, class T>
+HAMILTON_DETAIL_INLINE void store_three(T* dst, const V& o0, const V& o1, const V& o2) noexcept {
+    constexpr std::size_t n = sizeof(V) / sizeof(T);
     std::memcpy(dst, &o0, sizeof o0), std::memcpy(dst + n, &o1, sizeof o1), std::memcpy(dst + 2 * n, &o2, sizeof o2);
 }
 // A vector of one value per quaternion (a weight) in transpose_groups' column order.
@@ -314,31 +289,45 @@ HAMILTON_DETAIL_INLINE V in_group_order(const V& v) noexcept {
     else if constexpr (n == 8) return __builtin_shufflevector(v, v, 0, 2, 4, 6, 1, 3, 5, 7);
     else return __builtin_shufflevector(v, v, 0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
 }
+// One pass of an array-of-structs pairs kernel in vectors V of T: load_pairs, pick (the three
+// point vectors to vx, vy, vz in load_groups' order), rotate_terms, place (the inverse), store.
+template <class V, class T, class Pick, class Place>
+HAMILTON_DETAIL_INLINE void rotate_pairs_pass(const quat<T>* q, const T* src, T* dst, const Pick& pick,
+                                              const Place& place) noexcept {
+    static_assert(sizeof(quat<T>) == 4 * sizeof(T) && sizeof(vec3<T>) == 3 * sizeof(T), "packed x, y, z(, w)");
+    V x, y, z, w, a0, a1, a2, vx, vy, vz, rx, ry, rz, o0, o1, o2;
+    load_pairs(q, src, x, y, z, w, a0, a1, a2);
+    pick(a0, a1, a2, vx, vy, vz);
+    rotate_terms<T>(x, y, z, w, vx, vy, vz, rx, ry, rz);
+    place(rx, ry, rz, o0, o1, o2);
+    store_three(dst, o0, o1, o2);
+}
 #endif
 #endif
 
 #if HAMILTON_DETAIL_PAIRS_LANES
-HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
-    static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
+inline void rotate_four_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     typedef float v4 __attribute__((vector_size(16)));
-    v4 x, y, z, w, a0, a1, a2;  // a0 = x0 y0 z0 x1, a1 = y1 z1 x2 y2, a2 = z2 x3 y3 z3
-    load_pairs(q, src, x, y, z, w, a0, a1, a2);
-    const v4 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
-    const v4 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
-    const v4 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
-    v4 rx, ry, rz;
-    rotate_pair_terms<float>(x, y, z, w, vx, vy, vz, rx, ry, rz);
-    const v4 lo = __builtin_shufflevector(rx, ry, 0, 4, 1, 5);  // x0 y0 x1 y1
-    const v4 hi = __builtin_shufflevector(rx, ry, 2, 6, 3, 7);  // x2 y2 x3 y3
-    const v4 o0 = __builtin_shufflevector(lo, rz, 0, 1, 4, 2);
-    const v4 o1 = __builtin_shufflevector(__builtin_shufflevector(lo, rz, 3, 5, 3, 5), hi, 0, 1, 4, 5);
-    const v4 o2 = __builtin_shufflevector(__builtin_shufflevector(rz, hi, 2, 6, 7, 3), rz, 0, 1, 2, 7);
-    store_three(dst, o0, o1, o2);
+    // a0 = x0 y0 z0 x1, a1 = y1 z1 x2 y2, a2 = z2 x3 y3 z3
+    rotate_pairs_pass<v4>(
+        q, src, dst,
+        [](const v4& a0, const v4& a1, const v4& a2, v4& vx, v4& vy, v4& vz) {
+            vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 3, 6, 6), a2, 0, 1, 2, 5);
+            vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 4, 7, 7), a2, 0, 1, 2, 6);
+            vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 5, 5, 5), a2, 0, 1, 4, 7);
+        },
+        [](const v4& rx, const v4& ry, const v4& rz, v4& o0, v4& o1, v4& o2) {
+            const v4 lo = __builtin_shufflevector(rx, ry, 0, 4, 1, 5);  // x0 y0 x1 y1
+            const v4 hi = __builtin_shufflevector(rx, ry, 2, 6, 3, 7);  // x2 y2 x3 y3
+            o0 = __builtin_shufflevector(lo, rz, 0, 1, 4, 2);
+            o1 = __builtin_shufflevector(__builtin_shufflevector(lo, rz, 3, 5, 3, 5), hi, 0, 1, 4, 5);
+            o2 = __builtin_shufflevector(__builtin_shufflevector(rz, hi, 2, 6, 7, 3), rz, 0, 1, 2, 7);
+        });
 }
 #endif
 // Sixteen float pairs in AVX-512 lanes (g++'s and clang's own loops: 0.35 ns a pair, this 0.32): the
 // quaternions by load_groups, the 48 floats of the points picked into vx, vy, vz in load_groups'
-// order (two two-source permutes each), rotate_pair's expressions, and the inverse permutes. As
+// order (two two-source permutes each), rotate_terms on them, and the inverse permutes. As
 // rotate_four_pairs, every input is read before the first store, so src may be dst.
 #if defined(__AVX512F__) && defined(__has_builtin) && (defined(__GNUC__) || defined(__clang__)) && \
     !defined(HAMILTON_NO_GNU_VECTORS)
@@ -350,39 +339,63 @@ HAMILTON_DETAIL_NO_CONTRACT inline void rotate_four_pairs(const quat<float>* q, 
 #define HAMILTON_DETAIL_PAIRS_LANES16 0
 #endif
 #if HAMILTON_DETAIL_PAIRS_LANES16
-HAMILTON_DETAIL_NO_CONTRACT inline void rotate_sixteen_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
-    static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
+inline void rotate_sixteen_pairs(const quat<float>* q, const float* src, float* dst) noexcept {
     typedef float v16 __attribute__((vector_size(64)));
-    v16 x, y, z, w, a0, a1, a2;
-    load_pairs(q, src, x, y, z, w, a0, a1, a2);
     // Lane 4 g + j holds point e = 4 j + g; component c is float 3 e + c of a0 a1 a2: the inner
     // permute takes the floats below 32 (a0, a1), the outer one the rest from a2 (index 16 + k is
     // a2[k]); the outputs are the inverse (float k of o0 o1 o2 from lane 4 (e % 4) + e / 4, e = k / 3).
-    const v16 vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 12, 24, 3, 3, 15, 27, 7, 6, 18, 30, 11, 9, 21, 14, 15), a2,
-        0, 1, 2, 20, 4, 5, 6, 23, 8, 9, 10, 26, 12, 13, 17, 29);
-    const v16 vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 13, 25, 3, 4, 16, 28, 7, 7, 19, 31, 11, 10, 22, 14, 15), a2,
-        0, 1, 2, 21, 4, 5, 6, 24, 8, 9, 10, 27, 12, 13, 18, 30);
-    const v16 vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 14, 26, 3, 5, 17, 29, 7, 8, 20, 10, 11, 11, 23, 14, 15), a2,
-        0, 1, 2, 22, 4, 5, 6, 25, 8, 9, 16, 28, 12, 13, 19, 31);
-    v16 rx, ry, rz;
-    rotate_pair_terms<float>(x, y, z, w, vx, vy, vz, rx, ry, rz);
-    const v16 o0 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 16, 0, 4, 20, 0, 8, 24, 0, 12, 28, 0, 1, 17, 0, 5), rz,
-        0, 1, 16, 3, 4, 20, 6, 7, 24, 9, 10, 28, 12, 13, 17, 15);
-    const v16 o1 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 21, 0, 9, 25, 0, 13, 29, 0, 2, 18, 0, 6, 22, 0, 10, 26), rz,
-        0, 21, 2, 3, 25, 5, 6, 29, 8, 9, 18, 11, 12, 22, 14, 15);
-    const v16 o2 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 14, 30, 0, 3, 19, 0, 7, 23, 0, 11, 27, 0, 15, 31, 0), rz,
-        26, 1, 2, 30, 4, 5, 19, 7, 8, 23, 10, 11, 27, 13, 14, 31);
-    store_three(dst, o0, o1, o2);
+    rotate_pairs_pass<v16>(
+        q, src, dst,
+        [](const v16& a0, const v16& a1, const v16& a2, v16& vx, v16& vy, v16& vz) {
+            vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 12, 24, 3, 3, 15, 27, 7, 6, 18, 30, 11, 9, 21, 14, 15), a2,
+                0, 1, 2, 20, 4, 5, 6, 23, 8, 9, 10, 26, 12, 13, 17, 29);
+            vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 13, 25, 3, 4, 16, 28, 7, 7, 19, 31, 11, 10, 22, 14, 15), a2,
+                0, 1, 2, 21, 4, 5, 6, 24, 8, 9, 10, 27, 12, 13, 18, 30);
+            vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 14, 26, 3, 5, 17, 29, 7, 8, 20, 10, 11, 11, 23, 14, 15), a2,
+                0, 1, 2, 22, 4, 5, 6, 25, 8, 9, 16, 28, 12, 13, 19, 31);
+        },
+        [](const v16& rx, const v16& ry, const v16& rz, v16& o0, v16& o1, v16& o2) {
+            o0 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 16, 0, 4, 20, 0, 8, 24, 0, 12, 28, 0, 1, 17, 0, 5), rz,
+                0, 1, 16, 3, 4, 20, 6, 7, 24, 9, 10, 28, 12, 13, 17, 15);
+            o1 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 21, 0, 9, 25, 0, 13, 29, 0, 2, 18, 0, 6, 22, 0, 10, 26), rz,
+                0, 21, 2, 3, 25, 5, 6, 29, 8, 9, 18, 11, 12, 22, 14, 15);
+            o2 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 14, 30, 0, 3, 19, 0, 7, 23, 0, 11, 27, 0, 15, 31, 0), rz,
+                26, 1, 2, 30, 4, 5, 19, 7, 8, 23, 10, 11, 27, 13, 14, 31);
+        });
+}
+#endif
+// Eight double pairs in AVX-512 lanes, rotate_sixteen_pairs' scheme for double: g++ vectorizes
+// the plain loop of the fused formula with spills (1.08 ns a pair against GLM's 0.82; this: see
+// bench). Lane 4 g + j holds point e = 2 j + g; component c is double 3 e + c of a0 a1 a2 (index
+// 8 + k of the second permute is a2[k]); the outputs are the inverse (double k from lane
+// 4 (e % 2) + e / 2, e = k / 3).
+#if HAMILTON_DETAIL_PAIRS_LANES16
+inline void rotate_eight_pairs(const quat<double>* q, const double* src, double* dst) noexcept {
+    typedef double v8 __attribute__((vector_size(64)));
+    rotate_pairs_pass<v8>(
+        q, src, dst,
+        [](const v8& a0, const v8& a1, const v8& a2, v8& vx, v8& vy, v8& vz) {
+            vx = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 0, 6, 12, 0, 3, 9, 15, 0), a2, 0, 1, 2, 10, 4, 5, 6, 13);
+            vy = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 1, 7, 13, 0, 4, 10, 0, 0), a2, 0, 1, 2, 11, 4, 5, 8, 14);
+            vz = __builtin_shufflevector(__builtin_shufflevector(a0, a1, 2, 8, 14, 0, 5, 11, 0, 0), a2, 0, 1, 2, 12, 4, 5, 9, 15);
+        },
+        [](const v8& rx, const v8& ry, const v8& rz, v8& o0, v8& o1, v8& o2) {
+            o0 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 8, 0, 4, 12, 0, 1, 9), rz, 0, 1, 8, 3, 4, 12, 6, 7);
+            o1 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 0, 5, 13, 0, 2, 10, 0, 6), rz, 9, 1, 2, 13, 4, 5, 10, 7);
+            o2 = __builtin_shufflevector(__builtin_shufflevector(rx, ry, 14, 0, 3, 11, 0, 7, 15, 0), rz, 0, 14, 2, 3, 11, 5, 6, 15);
+        });
 }
 #endif
 // The leading pairs that the lane kernels take (float: all but the last n % 4 or n % 16); returns how many.
 template <class T>
-HAMILTON_DETAIL_NO_CONTRACT inline std::size_t rotate_pairs_lanes(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
+inline std::size_t rotate_pairs_lanes(const quat<T>* q, const vec3<T>* in, vec3<T>* out,
                                                                    std::size_t n) noexcept {
     std::size_t i = 0;
 #if HAMILTON_DETAIL_PAIRS_LANES16
     if constexpr (std::is_same_v<T, float>)
         for (; i + 16 <= n; i += 16) rotate_sixteen_pairs(q + i, &in[i].x, &out[i].x);
+    else if constexpr (std::is_same_v<T, double>)
+        for (; i + 8 <= n; i += 8) rotate_eight_pairs(q + i, &in[i].x, &out[i].x);
 #elif HAMILTON_DETAIL_PAIRS_LANES
     if constexpr (std::is_same_v<T, float>)
         for (; i + 4 <= n; i += 4) rotate_four_pairs(q + i, &in[i].x, &out[i].x);
@@ -396,7 +409,6 @@ HAMILTON_DETAIL_NO_CONTRACT inline std::size_t rotate_pairs_lanes(const quat<T>*
 }
 
 template <class T>
-HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs(const quat<T>* HAMILTON_DETAIL_RESTRICT q, const vec3<T>* HAMILTON_DETAIL_RESTRICT in,
                   vec3<T>* HAMILTON_DETAIL_RESTRICT out, std::size_t n) noexcept {
     std::size_t i = rotate_pairs_lanes(q, in, out, n);
@@ -406,7 +418,6 @@ HAMILTON_DETAIL_NOINLINE void rotate_pairs(const quat<T>* HAMILTON_DETAIL_RESTRI
 }
 
 template <class T>
-HAMILTON_DETAIL_NO_CONTRACT
 HAMILTON_DETAIL_NOINLINE void rotate_pairs_inplace(const quat<T>* HAMILTON_DETAIL_RESTRICT q, vec3<T>* HAMILTON_DETAIL_RESTRICT p,
                           std::size_t n) noexcept {
     std::size_t i = rotate_pairs_lanes(q, p, p, n);

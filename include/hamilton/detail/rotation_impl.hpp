@@ -254,8 +254,7 @@ HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
     return out;
 }
 
-#if !defined(__AVX__)
-// double without AVX, in 16-byte pairs: a 4-lane double vector split into SSE2 halves cost more
+// double without AVX, in 16-byte pairs (with AVX, mat3_lanes_for): a 4-lane double vector split into SSE2 halves cost more
 // than it saved (Zen 5, 1 Ki, to_mat3 38 ns with g++ 12 -O2 and 3.7 with clang 14, against the
 // scalar form's 3.6). From lo = (x, y), hi = (z, w), ls = (y, x) and hs = (-w, z), six pair
 // products give the twelve products the off-diagonal sums need, already in the lanes they are
@@ -265,7 +264,7 @@ HAMILTON_DETAIL_INLINE mat3<T> to_mat3_lanes(const quat<T>& q) noexcept {
 // expressions, operand for operand (x y - w z as x y + (-z w), exact), so the bits are the
 // scalar form's.
 template <class T>
-inline constexpr bool mat3_pairs_for = std::is_same_v<T, double>;
+inline constexpr bool mat3_pairs_for = std::is_same_v<T, double> && !mat3_lanes_for<T>;
 template <class T>
 using mat3_v2 = typename mat3_lanes_of<T, 2>::type;
 template <class T>
@@ -346,7 +345,6 @@ HAMILTON_DETAIL_INLINE mat4<T> to_mat4_pairs(const quat<T>& q, const vec3<T>& t)
     std::memcpy(out.data, k, sizeof k);
     return out;
 }
-#endif
 
 // to_mat4(q, t) from the same lanes as to_mat3: the columns [R00 R10 R20 0] [R01 R11 R21 0]
 // [R02 R12 R22 0] [t 1], and the far path's matrix loaded into the same vectors, so both paths
