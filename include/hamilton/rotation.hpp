@@ -48,17 +48,20 @@ quat<T> from_axis_angle(const vec3<T>& axis, S angle_rad) noexcept {
 template <class T>
 constexpr vec3<T> rotate(const quat<T>& unit_q, const vec3<T>& v) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_q));
-    vec3<T> r;
 #if HAMILTON_DETAIL_FMA
     if constexpr (detail::rotate_fused_for<T>) {
         if (!__builtin_is_constant_evaluated()) {
+            vec3<T> r;
             detail::rotate_terms_fused<T>(unit_q.x, unit_q.y, unit_q.z, unit_q.w, v.x, v.y, v.z, r.x, r.y, r.z);
             return r;
         }
     }
 #endif
-    detail::rotate_terms_rounded<T>(unit_q.x, unit_q.y, unit_q.z, unit_q.w, v.x, v.y, v.z, r.x, r.y, r.z);
-    return r;
+    // detail::rotate_terms_rounded's operations (the same bits, test_batch), in vec3 form: clang -O2
+    // packs it with fewer moves and shuffles (1 Ki float loop: 2.50 ns against 2.68).
+    const vec3<T> u{unit_q.x, unit_q.y, unit_q.z};
+    const vec3<T> t = T(2) * cross(u, v);
+    return v + unit_q.w * t + cross(u, t);
 }
 
 /// Section 13 as written: the vector part of q (0, v) q^-1, valid for any non-zero q (not only

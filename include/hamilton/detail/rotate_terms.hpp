@@ -30,8 +30,8 @@ template <class T>
 inline constexpr bool rotate_fused_for =
     HAMILTON_DETAIL_FMA && (std::is_same_v<T, float> || std::is_same_v<T, double>);
 
-// The formula with every product rounded, in rotate()'s association; the form of constant
-// evaluation, and of every build without FMA. V: T, or a GNU vector of T.
+// The formula with every product rounded, operation for operation rotate()'s vec3 form (constant
+// evaluation, and every build without FMA). V: T, or a GNU vector of T.
 template <class T, class V>
 constexpr void rotate_terms_rounded(V x, V y, V z, V w, V vx, V vy, V vz, V& ox, V& oy, V& oz) noexcept {
     const V ax = y * vz, bx = z * vy, ay = z * vx, by = x * vz, az = x * vy, bz = y * vx;
