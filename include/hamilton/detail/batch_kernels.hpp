@@ -365,8 +365,8 @@ inline void rotate_sixteen_pairs(const quat<float>* q, const float* src, float* 
 }
 #endif
 // Eight double pairs in AVX-512 lanes, rotate_sixteen_pairs' scheme for double: g++ vectorizes
-// the plain loop of the fused formula with spills (1.08 ns a pair against GLM's 0.82; this: see
-// bench). Lane 4 g + j holds point e = 2 j + g; component c is double 3 e + c of a0 a1 a2 (index
+// the plain loop of the fused formula with spills (native, 1 Ki: 1.07 ns a pair against GLM's
+// 0.75; this kernel 0.76 against 0.83 in the main run). Lane 4 g + j holds point e = 2 j + g; component c is double 3 e + c of a0 a1 a2 (index
 // 8 + k of the second permute is a2[k]); the outputs are the inverse (double k from lane
 // 4 (e % 2) + e / 2, e = k / 3).
 #if HAMILTON_DETAIL_PAIRS_LANES16
