@@ -297,13 +297,13 @@ TEMPLATE_TEST_CASE("skinning palettes equal to_mat4(q[i], t[i]) and to_mat3 with
         }
 }
 
-// An output larger than detail::palette_stream_bytes takes the non-temporal stores (x86): the same
+// An output larger than detail::anim_stream_bytes takes the non-temporal stores (x86): the same
 // bits, from both an aligned and a misaligned (plain-store) start.
 TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i], t[i]) bitwise", "[batch]", float,
                    double) {
     using T = TestType;
     rng g(606);
-    const std::size_t n = hamilton::detail::palette_stream_bytes / (12 * sizeof(T)) + 33;
+    const std::size_t n = hamilton::detail::anim_stream_bytes / (12 * sizeof(T)) + 33;
     for (const bool clean : {false, true}) {
         INFO((clean ? "clean input (every chunk on the streaming kernel)" : "mixed input"));
         const std::vector<quat<T>> q = clean ? random_units<T>(g, n) : inputs<T>(g, n);
@@ -328,6 +328,81 @@ TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i],
             CHECK(ok);
         }
         CHECK(rows[12 * n] == T(7));
+    }
+}
+
+// Outputs of at least detail::anim_stream_bytes go chunk by chunk through the stack and out by
+// non-temporal stores (x86 with AVX; plain copies elsewhere): compose in both layouts, in place and
+// not, and the SoA pairs rotation, from a 16-byte-aligned start and (offset 1: 4 or 8 bytes off for
+// the arrays) a misaligned one, equal the single-element functions, and nothing around the output
+// is written.
+TEMPLATE_TEST_CASE("batch compose and SoA pairs larger than the caches equal the single-element results bitwise",
+                   "[batch]", float, double) {
+    using T = TestType;
+    rng g(607);
+    const std::size_t n = hamilton::detail::anim_stream_bytes / sizeof(quat<T>) + 33;
+    const std::vector<quat<T>> a = inputs<T>(g, n + 1), b = inputs<T>(g, n + 1);
+    const quat<T> seven{7, 7, 7, 7};
+    for (const std::size_t offset : {std::size_t(0), std::size_t(1)}) {
+        INFO("offset " << offset);
+        const std::size_t m = n - offset;
+        const auto check_quats = [&](const auto& at) {
+            bool ok = true;
+            for (std::size_t i = 0; i < m; ++i) ok = ok && same(at(offset + i), a[offset + i] * b[offset + i]);
+            return ok;
+        };
+        std::vector<quat<T>> out(n + 1, seven);
+        compose(a.data() + offset, b.data() + offset, out.data() + offset, m);
+        CHECK(check_quats([&](std::size_t i) { return out[i]; }));
+        CHECK(same_bits(out[offset == 0 ? n : 0], seven));
+        std::vector<quat<T>> c(a);  // the first factor in place
+        compose(c.data() + offset, b.data() + offset, c.data() + offset, m);
+        CHECK(check_quats([&](std::size_t i) { return c[i]; }));
+        soa<T> as(a), bs(b), os(std::vector<quat<T>>(n + 1, seven));
+        const auto view = [offset](soa<T>& v) {
+            return quat_arrays<T>{v.x.data() + offset, v.y.data() + offset, v.z.data() + offset, v.w.data() + offset};
+        };
+        compose(quat_arrays<const T>(view(as)), quat_arrays<const T>(view(bs)), view(os), m);
+        CHECK(check_quats([&](std::size_t i) { return quat<T>{os.x[i], os.y[i], os.z[i], os.w[i]}; }));
+        const std::size_t edge = offset == 0 ? n : 0;
+        CHECK(same_bits(quat<T>{os.x[edge], os.y[edge], os.z[edge], os.w[edge]}, seven));
+        compose(quat_arrays<const T>(view(as)), quat_arrays<const T>(view(bs)), view(bs), m);  // in place
+        CHECK(check_quats([&](std::size_t i) { return quat<T>{bs.x[i], bs.y[i], bs.z[i], bs.w[i]}; }));
+    }
+    // The SoA pairs rotation: 3 · sizeof(T) bytes of output an element.
+    const std::size_t np = hamilton::detail::anim_stream_bytes / (3 * sizeof(T)) + 33;
+    const std::vector<quat<T>> q = random_units<T>(g, np + 1);
+    soa<T> qs(q);
+    std::vector<T> x(np + 1), y(np + 1), z(np + 1);
+    for (std::size_t i = 0; i <= np; ++i) {
+        const vec3<T> v = random_vec3<T>(g, T(10));
+        x[i] = v.x, y[i] = v.y, z[i] = v.z;
+    }
+    for (const std::size_t offset : {std::size_t(0), std::size_t(1)}) {
+        INFO("pairs, offset " << offset);
+        const std::size_t m = np - offset;
+        const quat_arrays<const T> qv{qs.x.data() + offset, qs.y.data() + offset, qs.z.data() + offset,
+                                      qs.w.data() + offset};
+        const auto check_points = [&](const std::vector<T>& rx, const std::vector<T>& ry, const std::vector<T>& rz) {
+            bool ok = true;
+            for (std::size_t i = offset; i < np; ++i) {
+                const vec3<T> want = rotate(q[i], vec3<T>{x[i], y[i], z[i]});
+                const long double mag = length(ref(vec3<T>{x[i], y[i], z[i]}));
+                ok = ok && same_value(rx[i], want.x, mag) && same_value(ry[i], want.y, mag) &&
+                     same_value(rz[i], want.z, mag);
+            }
+            return ok;
+        };
+        std::vector<T> ox(np + 1, T(7)), oy(np + 1, T(7)), oz(np + 1, T(7));
+        rotate(qv, x.data() + offset, y.data() + offset, z.data() + offset, ox.data() + offset, oy.data() + offset,
+               oz.data() + offset, m);
+        CHECK(check_points(ox, oy, oz));
+        const std::size_t edge = offset == 0 ? np : 0;
+        CHECK((ox[edge] == T(7) && oy[edge] == T(7) && oz[edge] == T(7)));
+        std::vector<T> px(x), py(y), pz(z);  // in place
+        rotate(qv, px.data() + offset, py.data() + offset, pz.data() + offset, px.data() + offset, py.data() + offset,
+               pz.data() + offset, m);
+        CHECK(check_points(px, py, pz));
     }
 }
 

@@ -121,6 +121,41 @@ inline void sqrt_chunk(T* v, std::size_t m) noexcept {
     for (std::size_t j = 0; j < m; ++j) v[j] = std::sqrt(v[j]);
 }
 
+// Outputs of at least this many bytes (far more than the caches) are written with non-temporal
+// stores where the target has them: an ordinary store first reads the line it overwrites, a third
+// memory stream next to the input and the output. The palettes stream from their own kernels; the
+// compose and SoA pairs kernels write each chunk to the stack and stream_chunk copies it out, with
+// AVX only (measured at 4 Mi on Zen 5: with -O3 -march=native, float compose 1.14-1.21 -> 0.96-1.18
+// ns, SoA pairs 1.04-1.07 -> 0.71-0.83 ns, and double alike; with SSE2 only the same chunks ran
+// slower, 1.20-1.25 -> 1.63-1.86 ns for compose; normalize and nlerp ran slower either way).
+inline constexpr std::size_t anim_stream_bytes = std::size_t(8) << 20;
+#if defined(__AVX__)
+inline constexpr bool anim_streams = true;
+// The bytes of one chunk, computed into the stack, written out bypassing the cache (movntdq),
+// with ordinary stores for the bytes before dst's first 16-byte boundary and after its last.
+inline void stream_chunk(void* dst, const void* src, std::size_t bytes) noexcept {
+    auto* d = static_cast<unsigned char*>(dst);
+    const auto* s = static_cast<const unsigned char*>(src);
+    std::size_t head = (16 - reinterpret_cast<std::uintptr_t>(dst) % 16) % 16;
+    if (head > bytes) head = bytes;
+    std::memcpy(d, s, head);
+    std::size_t k = head;
+    for (; k + 16 <= bytes; k += 16)
+        _mm_stream_si128(reinterpret_cast<__m128i*>(d + k), _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + k)));
+    std::memcpy(d + k, s + k, bytes - k);
+}
+// Orders the non-temporal stores before anything the caller does next (sfence).
+inline void stream_fence_anim() noexcept { _mm_sfence(); }
+#else
+inline constexpr bool anim_streams = false;
+inline void stream_chunk(void* dst, const void* src, std::size_t bytes) noexcept { std::memcpy(dst, src, bytes); }
+inline void stream_fence_anim() noexcept {}
+#endif
+// Whether an output of n elements of `bytes` each is written through stream_chunk.
+inline bool anim_stream(std::size_t n, std::size_t bytes) noexcept {
+    return anim_streams && n >= anim_stream_bytes / bytes;
+}
+
 template <class T>
 inline quat<T> load(const quat<T>* p, std::size_t i) noexcept {
     // Component by component: a whole-struct copy is an aggregate load clang's vectorizer refuses.
@@ -554,7 +589,7 @@ HAMILTON_DETAIL_ANIM_NOINLINE std::size_t compose_soa_block(const soa_arrays<T>&
 }
 #endif
 template <class T>
-void compose_soa(const soa_arrays<T>& arr, std::size_t n) noexcept {
+void compose_soa_run(const soa_arrays<T>& arr, std::size_t n) noexcept {
     std::size_t i = 0;
 #if HAMILTON_DETAIL_NLERP_LANES
     if constexpr (fp_format<T> == 1 || fp_format<T> == 2) i = compose_soa_block(arr, n);
@@ -564,6 +599,20 @@ void compose_soa(const soa_arrays<T>& arr, std::size_t n) noexcept {
                           quat<T>{arr.b.x[i], arr.b.y[i], arr.b.z[i], arr.b.w[i]};
         arr.out.x[i] = r.x, arr.out.y[i] = r.y, arr.out.z[i] = r.z, arr.out.w[i] = r.w;
     }
+}
+// Streamed: chunk by chunk into the stack, then out with stream_chunk.
+template <class T>
+void compose_soa(const soa_arrays<T>& arr, std::size_t n) noexcept {
+    if (!anim_stream(n, 4 * sizeof(T))) return compose_soa_run(arr, n);
+    alignas(64) T c[4][anim_chunk];
+    const auto at = [](auto v, std::size_t i) { return decltype(v){v.x + i, v.y + i, v.z + i, v.w + i}; };
+    for (std::size_t i = 0; i < n; i += anim_chunk) {
+        const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
+        compose_soa_run(soa_arrays<T>{at(arr.a, i), at(arr.b, i), quat_arrays<T>{c[0], c[1], c[2], c[3]}}, m);
+        stream_chunk(arr.out.x + i, c[0], m * sizeof(T)), stream_chunk(arr.out.y + i, c[1], m * sizeof(T));
+        stream_chunk(arr.out.z + i, c[2], m * sizeof(T)), stream_chunk(arr.out.w + i, c[3], m * sizeof(T));
+    }
+    stream_fence_anim();
 }
 
 template <quat_op Op, std::size_t TS, class T, class Arrays>
@@ -576,13 +625,16 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
         (void)t;
         return normalize_soa<T>(arr.a, arr.out, n);
     }
-    bool alias_a = true, alias_b = true;
+    bool alias_a = true, alias_b = true, stream = false;
     if constexpr (!soa) {
-        alias_a = arr.out == arr.a;
-        alias_b = binary && arr.out == arr.b;
+        // Streamed (compose only, see anim_stream_bytes), each chunk goes to the stack first, so in
+        // place needs no copy of the inputs.
+        stream = Op == quat_op::compose && anim_stream(n, sizeof(quat<T>));
+        alias_a = !stream && arr.out == arr.a;
+        alias_b = !stream && binary && arr.out == arr.b;
     }
     if constexpr (!soa && Op == quat_op::compose) {
-        if (!alias_a && !alias_b) {  // no chunk copies and no local arrays: one call for all of it
+        if (!alias_a && !alias_b && !stream) {  // no chunk copies and no local arrays: one call for all of it
             const std::size_t bulk = n & ~std::size_t(15);
             quat_kernel<Op, TS>(arr.a, arr.b, t, arr.out, bulk);
             for (std::size_t j = bulk; j < n; ++j) arr.out[j] = arr.a[j] * arr.b[j];
@@ -604,7 +656,7 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
         } else {
             pa = arr.a + i;
             if constexpr (binary) pb = arr.b + i;
-            po = arr.out + i;
+            po = stream ? co : arr.out + i;
             if (alias_a) {
                 std::memcpy(static_cast<void*>(ca), pa, m * sizeof(quat<T>));
                 pa = ca;
@@ -619,7 +671,9 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
         if (quat_kernel<Op, TS>(pa, pb, pt, po, m) == 0) done = m & ~std::size_t(15);
         for (std::size_t j = done; j < m; ++j) po[j] = quat_cold<Op>(pa[j], binary ? pb[j] : pa[j], pt[j * TS]);
         if constexpr (soa) scatter(co, m, arr.out, i);
+        else if (stream) stream_chunk(arr.out + i, co, m * sizeof(quat<T>));
     }
+    if (stream) stream_fence_anim();
 }
 
 // A skinning palette entry: column j of to_mat3(q) times scale_j, translation t, in one of two
@@ -898,16 +952,13 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     return any_flag(f, bulk);
 }
 
-// Outputs of more bytes than this are written with non-temporal stores (where the target has them).
-inline constexpr std::size_t palette_stream_bytes = std::size_t(8) << 20;
-
 template <palette_scale S, palette_layout L, class T, class Out>
 void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>* axes, Out* out,
              std::size_t n) noexcept {
     bool stream = false;
 #if defined(__SSE2__) || defined(_M_X64)
     constexpr std::size_t out_size = L == palette_layout::mat4_columns ? sizeof(Out) : 12 * sizeof(T);
-    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > palette_stream_bytes &&
+    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > anim_stream_bytes &&
              reinterpret_cast<std::uintptr_t>(static_cast<const void*>(out)) % 16 == 0;
 #endif
     for (std::size_t i = 0; i < n; i += anim_chunk) {
@@ -1105,18 +1156,28 @@ HAMILTON_DETAIL_ANIM_NOINLINE void rotate_pairs_soa_kernel(
 }
 
 // In place (an output array is its input array), one chunk at a time from a stack copy of the points.
+// Streamed (anim_stream), the chunk's results go to the stack and out by stream_chunk instead.
 template <class T>
 void rotate_pairs_soa(const quat_arrays<const T> q, const T* ix, const T* iy, const T* iz, T* ox, T* oy, T* oz,
                       std::size_t n) noexcept {
-    if (ox != ix && oy != iy && oz != iz) return rotate_pairs_soa_kernel(q.x, q.y, q.z, q.w, ix, iy, iz, ox, oy, oz, n);
-    T cx[anim_chunk], cy[anim_chunk], cz[anim_chunk];
+    const bool stream = anim_stream(n, 3 * sizeof(T));
+    if (!stream && ox != ix && oy != iy && oz != iz)
+        return rotate_pairs_soa_kernel(q.x, q.y, q.z, q.w, ix, iy, iz, ox, oy, oz, n);
+    alignas(64) T c[3][anim_chunk];
     for (std::size_t i = 0; i < n; i += anim_chunk) {
         const std::size_t m = n - i < anim_chunk ? n - i : anim_chunk;
-        std::memcpy(cx, ix + i, m * sizeof(T));
-        std::memcpy(cy, iy + i, m * sizeof(T));
-        std::memcpy(cz, iz + i, m * sizeof(T));
-        rotate_pairs_soa_kernel(q.x + i, q.y + i, q.z + i, q.w + i, cx, cy, cz, ox + i, oy + i, oz + i, m);
+        if (stream) {
+            rotate_pairs_soa_kernel(q.x + i, q.y + i, q.z + i, q.w + i, ix + i, iy + i, iz + i, c[0], c[1], c[2], m);
+            stream_chunk(ox + i, c[0], m * sizeof(T)), stream_chunk(oy + i, c[1], m * sizeof(T));
+            stream_chunk(oz + i, c[2], m * sizeof(T));
+            continue;
+        }
+        std::memcpy(c[0], ix + i, m * sizeof(T));
+        std::memcpy(c[1], iy + i, m * sizeof(T));
+        std::memcpy(c[2], iz + i, m * sizeof(T));
+        rotate_pairs_soa_kernel(q.x + i, q.y + i, q.z + i, q.w + i, c[0], c[1], c[2], ox + i, oy + i, oz + i, m);
     }
+    if (stream) stream_fence_anim();
 }
 
 // The four arrays of one structure-of-arrays view are distinct, and the output overlaps an input
