@@ -2,6 +2,9 @@
 // Batch rotation: one rotation applied to many points (array of structs or structure of arrays),
 // and many (rotation, point) pairs. Conventions as in quat.hpp.
 // The loops are in detail/batch_kernels.hpp (which says why they look the way they do).
+// Outputs of 8 MiB or more: the palettes (x86, 16-byte-aligned out), compose and the SoA pairs rotate
+// (x86 with AVX) and the g++ AVX-512 point batches out of place write with non-temporal stores
+// (the same bits, left in memory, not in the cache); smaller outputs use ordinary stores.
 #pragma once
 
 #include <cstddef>
