@@ -346,9 +346,26 @@ TEMPLATE_TEST_CASE("batch compose and SoA pairs larger than the caches equal the
     for (const std::size_t offset : {std::size_t(0), std::size_t(1)}) {
         INFO("offset " << offset);
         const std::size_t m = n - offset;
+        // Where the exact product overflows T (inputs() has max / 4 components) and the target may
+        // contract, a component is inf or NaN depending on which products the compiler fused in that
+        // loop (fma(h, h, -h * h) = -inf where h * h - h * h = NaN): there both must be non-finite,
+        // component by component (8 MiB of inputs meet such elements; the small sizes above happen to
+        // agree bit for bit).
+        const auto agrees = [](const quat<T>& got, const quat<T>& p, const quat<T>& q) {
+            const quat<T> want = p * q;
+            const long double terms = length(ref(p)) * length(ref(q));  // bounds every |term| of a component
+            constexpr long double max = std::numeric_limits<T>::max();
+            if (!target_may_contract || !(terms > max)) return same(got, want);
+            const auto agree = [terms](T r, T w) {
+                const bool r_finite = std::fabs((long double)r) <= max, w_finite = std::fabs((long double)w) <= max;
+                if (!r_finite || !w_finite) return !r_finite && !w_finite;
+                return same_value(r, w, terms);
+            };
+            return agree(got.x, want.x) && agree(got.y, want.y) && agree(got.z, want.z) && agree(got.w, want.w);
+        };
         const auto check_quats = [&](const auto& at) {
             bool ok = true;
-            for (std::size_t i = 0; i < m; ++i) ok = ok && same(at(offset + i), a[offset + i] * b[offset + i]);
+            for (std::size_t i = 0; i < m; ++i) ok = ok && agrees(at(offset + i), a[offset + i], b[offset + i]);
             return ok;
         };
         std::vector<quat<T>> out(n + 1, seven);
