@@ -127,7 +127,7 @@ inline void sqrt_chunk(T* v, std::size_t m) noexcept {
 // compose and SoA pairs kernels write each chunk to the stack and stream_chunk copies it out, with
 // AVX only (measured at 4 Mi on Zen 5: with -O3 -march=native, float compose 1.14-1.21 -> 0.96-1.18
 // ns, SoA pairs 1.04-1.07 -> 0.71-0.83 ns, and double alike; with SSE2 only the same chunks ran
-// slower, 1.20-1.25 -> 1.63-1.86 ns for compose; normalize and nlerp ran slower either way).
+// slower, 1.20-1.25 -> 1.63-1.86 ns for compose; normalize and nlerp ran slower with g++ native).
 inline constexpr std::size_t anim_stream_bytes = std::size_t(8) << 20;
 #if defined(__AVX__)
 inline constexpr bool anim_streams = true;
