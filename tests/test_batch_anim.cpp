@@ -50,6 +50,20 @@ bool same(const quat<T>& a, const quat<T>& b) {
            same_value(a.w, b.w, mag);
 }
 
+// (rx[i], ry[i], rz[i]) == rotate(q[i], (x[i], y[i], z[i])) for i in [from, to), by same_value.
+template <class T>
+bool pairs_rotated(const std::vector<quat<T>>& q, const std::vector<T>& x, const std::vector<T>& y,
+                   const std::vector<T>& z, const std::vector<T>& rx, const std::vector<T>& ry,
+                   const std::vector<T>& rz, std::size_t from, std::size_t to) {
+    bool ok = true;
+    for (std::size_t i = from; i < to; ++i) {
+        const vec3<T> want = rotate(q[i], vec3<T>{x[i], y[i], z[i]});
+        const long double mag = length(ref(vec3<T>{x[i], y[i], z[i]}));
+        ok = ok && same_value(rx[i], want.x, mag) && same_value(ry[i], want.y, mag) && same_value(rz[i], want.z, mag);
+    }
+    return ok;
+}
+
 // Mostly unit quaternions, some far from unit, and one hostile value in some blocks (so those
 // blocks take the cold path while the others stay on the fast one).
 template <class T>
@@ -297,13 +311,13 @@ TEMPLATE_TEST_CASE("skinning palettes equal to_mat4(q[i], t[i]) and to_mat3 with
         }
 }
 
-// An output larger than detail::anim_stream_bytes takes the non-temporal stores (x86): the same
+// An output larger than detail::stream_bytes takes the non-temporal stores (x86): the same
 // bits, from both an aligned and a misaligned (plain-store) start.
 TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i], t[i]) bitwise", "[batch]", float,
                    double) {
     using T = TestType;
     rng g(606);
-    const std::size_t n = hamilton::detail::anim_stream_bytes / (12 * sizeof(T)) + 33;
+    const std::size_t n = hamilton::detail::stream_bytes / (12 * sizeof(T)) + 33;
     for (const bool clean : {false, true}) {
         INFO((clean ? "clean input (every chunk on the streaming kernel)" : "mixed input"));
         const std::vector<quat<T>> q = clean ? random_units<T>(g, n) : inputs<T>(g, n);
@@ -331,7 +345,7 @@ TEMPLATE_TEST_CASE("skinning palettes larger than the caches equal to_mat4(q[i],
     }
 }
 
-// Outputs of at least detail::anim_stream_bytes go chunk by chunk through the stack and out by
+// Outputs of at least detail::stream_bytes go chunk by chunk through the stack and out by
 // non-temporal stores (x86 with AVX; plain copies elsewhere): compose in both layouts, in place and
 // not, and the SoA pairs rotation, from a 16-byte-aligned start and (offset 1: 4 or 8 bytes off for
 // the arrays) a misaligned one, equal the single-element functions, and nothing around the output
@@ -340,7 +354,7 @@ TEMPLATE_TEST_CASE("batch compose and SoA pairs larger than the caches equal the
                    "[batch]", float, double) {
     using T = TestType;
     rng g(607);
-    const std::size_t n = hamilton::detail::anim_stream_bytes / sizeof(quat<T>) + 33;
+    const std::size_t n = hamilton::detail::stream_bytes / sizeof(quat<T>) + 33;
     const std::vector<quat<T>> a = inputs<T>(g, n + 1), b = inputs<T>(g, n + 1);
     const quat<T> seven{7, 7, 7, 7};
     for (const std::size_t offset : {std::size_t(0), std::size_t(1)}) {
@@ -387,7 +401,7 @@ TEMPLATE_TEST_CASE("batch compose and SoA pairs larger than the caches equal the
         CHECK(check_quats([&](std::size_t i) { return quat<T>{bs.x[i], bs.y[i], bs.z[i], bs.w[i]}; }));
     }
     // The SoA pairs rotation: 3 · sizeof(T) bytes of output an element.
-    const std::size_t np = hamilton::detail::anim_stream_bytes / (3 * sizeof(T)) + 33;
+    const std::size_t np = hamilton::detail::stream_bytes / (3 * sizeof(T)) + 33;
     const std::vector<quat<T>> q = random_units<T>(g, np + 1);
     soa<T> qs(q);
     std::vector<T> x(np + 1), y(np + 1), z(np + 1);
@@ -401,14 +415,7 @@ TEMPLATE_TEST_CASE("batch compose and SoA pairs larger than the caches equal the
         const quat_arrays<const T> qv{qs.x.data() + offset, qs.y.data() + offset, qs.z.data() + offset,
                                       qs.w.data() + offset};
         const auto check_points = [&](const std::vector<T>& rx, const std::vector<T>& ry, const std::vector<T>& rz) {
-            bool ok = true;
-            for (std::size_t i = offset; i < np; ++i) {
-                const vec3<T> want = rotate(q[i], vec3<T>{x[i], y[i], z[i]});
-                const long double mag = length(ref(vec3<T>{x[i], y[i], z[i]}));
-                ok = ok && same_value(rx[i], want.x, mag) && same_value(ry[i], want.y, mag) &&
-                     same_value(rz[i], want.z, mag);
-            }
-            return ok;
+            return pairs_rotated(q, x, y, z, rx, ry, rz, offset, np);
         };
         std::vector<T> ox(np + 1, T(7)), oy(np + 1, T(7)), oz(np + 1, T(7));
         rotate(qv, x.data() + offset, y.data() + offset, z.data() + offset, ox.data() + offset, oy.data() + offset,
@@ -443,14 +450,7 @@ TEMPLATE_TEST_CASE("batch rotate of pairs in the structure-of-arrays layout equa
         CHECK(ox[0] == T(7));
         CHECK(oz[0] == T(7));
         auto check = [&](const std::vector<T>& rx, const std::vector<T>& ry, const std::vector<T>& rz) {
-            bool ok = true;
-            for (std::size_t i = 1; i <= n; ++i) {
-                const vec3<T> want = rotate(q[i], vec3<T>{x[i], y[i], z[i]});
-                const long double mag = length(ref(vec3<T>{x[i], y[i], z[i]}));
-                ok = ok && same_value(rx[i], want.x, mag) && same_value(ry[i], want.y, mag) &&
-                     same_value(rz[i], want.z, mag);
-            }
-            return ok;
+            return pairs_rotated(q, x, y, z, rx, ry, rz, 1, n + 1);
         };
         CHECK(check(ox, oy, oz));
         // Against the array-of-structs pairs form.

@@ -121,14 +121,19 @@ inline void sqrt_chunk(T* v, std::size_t m) noexcept {
     for (std::size_t j = 0; j < m; ++j) v[j] = std::sqrt(v[j]);
 }
 
-// Outputs of at least this many bytes (far more than the caches) are written with non-temporal
-// stores where the target has them: an ordinary store first reads the line it overwrites, a third
-// memory stream next to the input and the output. The palettes stream from their own kernels; the
-// compose and SoA pairs kernels write each chunk to the stack and stream_chunk copies it out, with
-// AVX only (measured at 4 Mi on Zen 5: with -O3 -march=native, float compose 1.14-1.21 -> 0.96-1.18
-// ns, SoA pairs 1.04-1.07 -> 0.71-0.83 ns, and double alike; with SSE2 only the same chunks ran
-// slower, 1.20-1.25 -> 1.63-1.86 ns for compose; normalize and nlerp ran slower with g++ native).
-inline constexpr std::size_t anim_stream_bytes = std::size_t(8) << 20;
+// Outputs of at least stream_bytes are written with non-temporal stores where the target has them:
+// an ordinary store first reads the line it overwrites, a third memory stream next to the input and
+// the output. The palettes stream from their own kernels (SSE2); the compose and SoA pairs kernels
+// write each chunk to the stack and stream_chunk copies it out, with AVX only (measured at 4 Mi on
+// Zen 5: with -O3 -march=native, float compose 1.14-1.21 -> 0.96-1.18 ns, SoA pairs 1.04-1.07 ->
+// 0.71-0.83 ns, and double alike; with SSE2 only the same chunks ran slower, 1.20-1.25 -> 1.63-1.86
+// ns for compose; normalize and nlerp ran slower with g++ native).
+#if defined(__SSE2__) || defined(_M_X64)
+// Orders the non-temporal stores before anything the caller does next (sfence).
+inline void stream_fence_anim() noexcept { _mm_sfence(); }
+#else
+inline void stream_fence_anim() noexcept {}
+#endif
 #if defined(__AVX__)
 inline constexpr bool anim_streams = true;
 // The bytes of one chunk, computed into the stack, written out bypassing the cache (movntdq),
@@ -144,16 +149,13 @@ inline void stream_chunk(void* dst, const void* src, std::size_t bytes) noexcept
         _mm_stream_si128(reinterpret_cast<__m128i*>(d + k), _mm_loadu_si128(reinterpret_cast<const __m128i*>(s + k)));
     std::memcpy(d + k, s + k, bytes - k);
 }
-// Orders the non-temporal stores before anything the caller does next (sfence).
-inline void stream_fence_anim() noexcept { _mm_sfence(); }
 #else
 inline constexpr bool anim_streams = false;
 inline void stream_chunk(void* dst, const void* src, std::size_t bytes) noexcept { std::memcpy(dst, src, bytes); }
-inline void stream_fence_anim() noexcept {}
 #endif
 // Whether an output of n elements of `bytes` each is written through stream_chunk.
 inline bool anim_stream(std::size_t n, std::size_t bytes) noexcept {
-    return anim_streams && n >= anim_stream_bytes / bytes;
+    return anim_streams && n >= stream_bytes / bytes;
 }
 
 template <class T>
@@ -627,7 +629,7 @@ void run_quat_op(const Arrays& arr, const T* t, std::size_t n) noexcept {
     }
     bool alias_a = true, alias_b = true, stream = false;
     if constexpr (!soa) {
-        // Streamed (compose only, see anim_stream_bytes), each chunk goes to the stack first, so in
+        // Streamed (compose only, see stream_chunk), each chunk goes to the stack first, so in
         // place needs no copy of the inputs.
         stream = Op == quat_op::compose && anim_stream(n, sizeof(quat<T>));
         alias_a = !stream && arr.out == arr.a;
@@ -958,7 +960,7 @@ void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>
     bool stream = false;
 #if defined(__SSE2__) || defined(_M_X64)
     constexpr std::size_t out_size = L == palette_layout::mat4_columns ? sizeof(Out) : 12 * sizeof(T);
-    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > anim_stream_bytes &&
+    stream = (std::is_same_v<T, float> || std::is_same_v<T, double>) && n * out_size > stream_bytes &&
              reinterpret_cast<std::uintptr_t>(static_cast<const void*>(out)) % 16 == 0;
 #endif
     for (std::size_t i = 0; i < n; i += anim_chunk) {
@@ -976,9 +978,7 @@ void palette(const quat<T>* q, const vec3<T>* t, const T* uniform, const vec3<T>
             write_palette<L>(o, j, r, t[i + j]);
         }
     }
-#if defined(__SSE2__) || defined(_M_X64)
-    if (stream) _mm_sfence();  // the non-temporal stores ordered before what follows
-#endif
+    if (stream) stream_fence_anim();
 }
 
 // slerp's fast path for float over one chunk, in passes over arrays (unit-stride loops the

@@ -37,6 +37,10 @@ namespace hamilton {
 
 namespace detail {
 
+// Outputs of at least this many bytes (far more than the caches) are written with non-temporal
+// stores where a kernel has them (here: stream_store; batch_anim.hpp: the palettes, stream_chunk).
+inline constexpr std::size_t stream_bytes = std::size_t(8) << 20;
+
 #if HAMILTON_DETAIL_GNU_VECTORS
 // g++ 12 with its generic and znver tunings (so -O3 -march=native on AMD) folds each vector load of
 // the structure-of-arrays loop into every FMA that uses it: 9 loads per vector of points instead of
@@ -68,8 +72,6 @@ void stream_store(T* p, const V& v) noexcept {
 }
 // Orders the streaming stores before anything that follows (sfence).
 inline void stream_fence() noexcept { __builtin_ia32_sfence(); }
-// Outputs of at least this many bytes are written with stream_store.
-inline constexpr std::size_t stream_bytes = std::size_t(8) << 20;
 inline bool aligned64(const void* p) noexcept { return reinterpret_cast<std::uintptr_t>(p) % 64 == 0; }
 
 // Runs f over whole vectors of elements [start, n) and returns where it stopped.
