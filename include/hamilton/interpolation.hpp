@@ -54,7 +54,7 @@ HAMILTON_DETAIL_INLINE quat<T> slerp(const quat<T>& unit_a, const quat<T>& unit_
 /// at t = 1 (renormalized, so to rounding); a zero blend (b = -a at t = 1/2) gives the identity, as
 /// normalize does.
 template <class T, class S, detail::if_arithmetic<S> = 0>
-quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
     const T t = static_cast<T>(t_any);
     return normalize((T(1) - t) * unit_a + t * unit_b);
@@ -64,11 +64,14 @@ quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noe
 /// b nearest a. Cheaper than slerp, same path, but the angular speed is not constant (it is fastest
 /// at t = 1/2); unit length; a at t = 0 to rounding.
 template <class T, class S, detail::if_arithmetic<S> = 0>
-quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
+HAMILTON_DETAIL_INLINE quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
     const T t = static_cast<T>(t_any);
-    // (t s) b with s = ±1 is t (s b) exactly: the sign of b nearest a goes into the weight.
-    return normalize((T(1) - t) * unit_a + (t * detail::flip_sign(dot(unit_a, unit_b))) * unit_b);
+    // The sign of b nearest a, s = ±1, applied to the products: (t b) s is (t s) b exactly, and t b
+    // does not wait for dot(a, b). With normalize_lanes (Zen 5, float, 1 Ki): 4.5 ns against 5.5 with
+    // g++ -O2, which did not inline nlerp before it was marked so, and 4.3 against 5.0 with clang -O2.
+    const quat<T> tb = t * unit_b;
+    return normalize((T(1) - t) * unit_a + tb * detail::flip_sign(dot(unit_a, unit_b)));
 }
 
 /// The squad control point (Shoemake) of key cur between keys prev and next:

@@ -201,6 +201,9 @@ inline std::optional<quat<T>> try_normalize(const quat<T>& q) noexcept {
 template <class T>
 inline quat<T> normalize(const quat<T>& q) noexcept {
     const T n = length_squared(q);
+#if defined(__clang__)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) return detail::normalize_lanes(q, n);
+#endif
     if (detail::squares_in_range(n)) {  // the common case, as in try_normalize
         return detail::divided(q, std::sqrt(n));
     }

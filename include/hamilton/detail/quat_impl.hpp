@@ -76,7 +76,9 @@ HAMILTON_DETAIL_INLINE Q product_lanes(const Q& p, const Q& q) noexcept {
     const v4 r = (__builtin_shufflevector(a, a, 3, 3, 3, 3) * b + __builtin_shufflevector(a, a, 0, 1, 2, 0) * b3330) +
                  (__builtin_shufflevector(a, a, 1, 2, 0, 1) * b2011 -
                   __builtin_shufflevector(a, a, 2, 0, 1, 2) * __builtin_shufflevector(b, b, 1, 2, 0, 2));
-    return {r[0], r[1], r[2], r[3]};
+    Q out;  // copied whole, as divided() below
+    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+    return out;
 }
 #endif
 }  // namespace detail
@@ -92,7 +94,17 @@ HAMILTON_DETAIL_INLINE quat<T> divided(const quat<T>& q, T s) noexcept {
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
         typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
         const v4 r = v4{q.x, q.y, q.z, q.w} / v4{s, s, s, s};
+#if defined(__clang__)
+        static_assert(sizeof(quat<T>) == sizeof(v4), "packed x, y, z, w");
+        quat<T> out;  // copied whole: {r[0], ...} cost clang two shuffles to reassemble the lanes
+        std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+        return out;
+#else
+        // g++ takes the lanes one by one: it does not repack them, and copied out whole, g++ 12
+        // -O3 -march=native contracted the products of p / q and right_divide(p, q) differently
+        // (double: no longer the same bits).
         return {r[0], r[1], r[2], r[3]};
+#endif
     } else
 #endif
     {
@@ -120,6 +132,32 @@ HAMILTON_DETAIL_COLD quat<T> normalize_guarded(const quat<T>& q) noexcept {
     if (has_nan(q)) return nan_quat<T>();
     return try_normalize_guarded(q).value_or(quat<T>{});
 }
+
+#if defined(__clang__)
+// normalize for float and double with |q|² = n given, the quotient and the cold path's result
+// joined as one vector (the operations and bits of divided() and normalize_guarded()). Joined as
+// quats, clang split both into the two 8-byte halves a quat<float> is returned in and put the
+// common path's quotient back together after the join: two shuffles a call (Zen 5, float, 1 Ki,
+// clang -O2 and -O3 -march=native: normalize 2.13 ns against 1.98). clang only: g++ does not repack
+// there, and g++ 12 -O3 -march=native folded a constant normalize in this form to a wrong vector
+// (double nlerp((1, 0, 0, 0), (0, 1, 0, 0), 0.5): 0.7071 in all four lanes).
+template <class T>  // float or double
+HAMILTON_DETAIL_INLINE quat<T> normalize_lanes(const quat<T>& q, T n) noexcept {
+    typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
+    static_assert(sizeof(quat<T>) == sizeof(v4), "packed x, y, z, w");
+    v4 r;
+    if (squares_in_range(n)) {  // the common case
+        const T s = std::sqrt(n);
+        r = v4{q.x, q.y, q.z, q.w} / v4{s, s, s, s};
+    } else {
+        const quat<T> g = normalize_guarded(q);
+        std::memcpy(&r, &g, sizeof r);
+    }
+    quat<T> out;
+    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+    return out;
+}
+#endif
 }  // namespace detail
 
 }  // namespace hamilton
