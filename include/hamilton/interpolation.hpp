@@ -68,8 +68,8 @@ HAMILTON_DETAIL_INLINE quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
     const T t = static_cast<T>(t_any);
     // The sign of b nearest a, s = ±1, applied to the products: (t b) s is (t s) b exactly, and t b
-    // does not wait for dot(a, b). With normalize_lanes (Zen 5, float, 1 Ki): 4.5 ns against 5.5 with
-    // g++ -O2, which did not inline nlerp before it was marked so, and 4.3 against 5.0 with clang -O2.
+    // does not wait for dot(a, b). Zen 5, float, 1 Ki: 5.5 -> 4.4 ns with g++ -O2, which had not
+    // inlined nlerp before it was marked so, and (with normalize_lanes) 4.9 -> 4.3 with clang -O2.
     const quat<T> tb = t * unit_b;
     return normalize((T(1) - t) * unit_a + tb * detail::flip_sign(dot(unit_a, unit_b)));
 }
