@@ -49,6 +49,35 @@ template <class T>
 inline constexpr bool product_pairwise = false;
 #endif
 
+#if defined(__GNUC__) || defined(__clang__)
+// A quaternion's lanes (x, y, z, w) as one GNU vector of T (float or double).
+template <class T>
+struct quat_lanes_of {
+    typedef T type __attribute__((vector_size(4 * sizeof(T))));
+};
+template <class T>
+using quat_v4 = typename quat_lanes_of<T>::type;
+// r = q / s lane by lane: the four correctly rounded quotients q.x / s, ..., as one packed
+// division. Through a reference: returning a 32-byte vector changes the ABI without AVX (-Wpsabi).
+template <class T>  // a template, so that quat need only be complete where it is used
+HAMILTON_DETAIL_INLINE void quotient_lanes(const quat<T>& q, T s, quat_v4<T>& r) noexcept {
+    r = quat_v4<T>{q.x, q.y, q.z, q.w} / quat_v4<T>{s, s, s, s};
+}
+#endif
+#if defined(__clang__)
+// The quaternion Q of lanes r, copied whole: {r[0], r[1], r[2], r[3]} cost clang two shuffles to
+// reassemble the lanes. clang only: copied out whole, g++ 12 -O3 -march=native contracted the
+// products of p / q and right_divide(p, q) differently (double: no longer the same bits), and
+// folded a constant normalize to a wrong vector (normalize_lanes, below).
+template <class Q, class V>
+HAMILTON_DETAIL_INLINE Q quat_from_lanes(const V& r) noexcept {
+    static_assert(sizeof(Q) == sizeof(V), "packed x, y, z, w");
+    Q out;
+    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+    return out;
+}
+#endif
+
 #if defined(__clang__) && defined(__SSE2__) && !defined(HAMILTON_NO_GNU_VECTORS) && defined(__has_builtin) && \
     HAMILTON_DETAIL_HAS_BIT_CAST
 #if __has_builtin(__builtin_shufflevector)
@@ -76,9 +105,7 @@ HAMILTON_DETAIL_INLINE Q product_lanes(const Q& p, const Q& q) noexcept {
     const v4 r = (__builtin_shufflevector(a, a, 3, 3, 3, 3) * b + __builtin_shufflevector(a, a, 0, 1, 2, 0) * b3330) +
                  (__builtin_shufflevector(a, a, 1, 2, 0, 1) * b2011 -
                   __builtin_shufflevector(a, a, 2, 0, 1, 2) * __builtin_shufflevector(b, b, 1, 2, 0, 2));
-    Q out;  // copied whole, as divided() below
-    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
-    return out;
+    return quat_from_lanes<Q>(r);
 }
 #endif
 }  // namespace detail
@@ -92,18 +119,12 @@ template <class T>
 HAMILTON_DETAIL_INLINE quat<T> divided(const quat<T>& q, T s) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
-        const v4 r = v4{q.x, q.y, q.z, q.w} / v4{s, s, s, s};
+        quat_v4<T> r;
+        quotient_lanes(q, s, r);
 #if defined(__clang__)
-        static_assert(sizeof(quat<T>) == sizeof(v4), "packed x, y, z, w");
-        quat<T> out;  // copied whole: {r[0], ...} cost clang two shuffles to reassemble the lanes
-        std::memcpy(static_cast<void*>(&out), &r, sizeof r);
-        return out;
+        return quat_from_lanes<quat<T>>(r);
 #else
-        // g++ takes the lanes one by one: it does not repack them, and copied out whole, g++ 12
-        // -O3 -march=native contracted the products of p / q and right_divide(p, q) differently
-        // (double: no longer the same bits).
-        return {r[0], r[1], r[2], r[3]};
+        return {r[0], r[1], r[2], r[3]};  // g++ does not repack the lanes (quat_from_lanes)
 #endif
     } else
 #endif
@@ -143,19 +164,14 @@ HAMILTON_DETAIL_COLD quat<T> normalize_guarded(const quat<T>& q) noexcept {
 // (double nlerp((1, 0, 0, 0), (0, 1, 0, 0), 0.5): 0.7071 in all four lanes).
 template <class T>  // float or double
 HAMILTON_DETAIL_INLINE quat<T> normalize_lanes(const quat<T>& q, T n) noexcept {
-    typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
-    static_assert(sizeof(quat<T>) == sizeof(v4), "packed x, y, z, w");
-    v4 r;
+    quat_v4<T> r;
     if (squares_in_range(n)) {  // the common case
-        const T s = std::sqrt(n);
-        r = v4{q.x, q.y, q.z, q.w} / v4{s, s, s, s};
+        quotient_lanes(q, std::sqrt(n), r);
     } else {
         const quat<T> g = normalize_guarded(q);
         std::memcpy(&r, &g, sizeof r);
     }
-    quat<T> out;
-    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
-    return out;
+    return quat_from_lanes<quat<T>>(r);
 }
 #endif
 }  // namespace detail
