@@ -159,6 +159,9 @@ HAMILTON_DETAIL_INLINE std::optional<quat<T>> try_from_mat3(const mat3<T>& m) no
 /// non-finite m): a reflection is reported, never silently turned into a rotation.
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> from_mat3(const mat3<T>& m) noexcept {
+#if defined(__clang__)
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) return detail::from_mat3_joined(m);
+#endif
     if (detail::rotation_to_rounding(m)) return detail::shepperd(m);
     return detail::from_mat3_cold(m);
 }

@@ -279,14 +279,19 @@ HAMILTON_DETAIL_INLINE bool mat3_pairs(const quat<T>& q, mat3_pair_parts<T>& o) 
     v2 lo, hi;  // (x, y), (z, w)
     std::memcpy(&lo, &q.x, sizeof lo);
     std::memcpy(&hi, &q.z, sizeof hi);
-    const v2 sign = {T(-1), T(1)};
-    const v2 ls = __builtin_shufflevector(lo, lo, 1, 0);         // y, x
-    const v2 hs = __builtin_shufflevector(hi, hi, 1, 0) * sign;  // -w, z
+    // The sign of -w as a bit flip, not a product with (-1, 1): the same value, off the multipliers.
+    typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
+    typedef U u2 __attribute__((vector_size(2 * sizeof(T))));
+    const u2 flip0 = {static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1)), 0};
+    const v2 ls = __builtin_shufflevector(lo, lo, 1, 0);  // y, x
+    const v2 hs = __builtin_bit_cast(v2, __builtin_bit_cast(u2, __builtin_shufflevector(hi, hi, 1, 0)) ^ flip0);  // -w, z
     const v2 tl = lo * lo, th = hi * hi;                          // xx, yy and zz, ww
     const v2 tls = ls * ls;                                       // yy, xx
     const v2 h = tl + tls;                                        // xx + yy in both lanes
     const v2 n = h + (th + __builtin_shufflevector(th, th, 1, 0));  // rotation_norm(q) in both lanes
-    if (!is_near_unit(n[0])) return false;
+    // is_near_unit(n) as one compare of |n - 1| (the same answer, NaN included): g++ -O2 made its
+    // two compares two branches.
+    if (!(std::fabs(n[0] - T(1)) <= near_unit<T>)) return false;
     const v2 one = {T(1), T(1)}, two = {T(2), T(2)};
     const v2 s = two * (two - n);  // near_unit_two_over
     const v2 a = lo * ls, b = hi * hs;  // xy, yx and -zw, wz
@@ -558,6 +563,28 @@ HAMILTON_DETAIL_COLD quat<T> from_mat3_cold(const mat3<T>& m) noexcept {
     const std::optional<quat<T>> q = try_from_mat3_cold(m);
     return q ? *q : nan_quat<T>();
 }
+
+#if defined(__clang__)
+// from_mat3 for float and double: Shepperd's result and the cold path's joined as one quat, then
+// copied out whole through a vector, here (through quat_from_lanes the two shuffles came back).
+// Returned from either path directly, clang split both into the two 8-byte halves a quat<float> is
+// returned in and put Shepperd's quotient back together after the join: two shuffles a call (Zen 5,
+// 1 Ki, clang -O2: float 10.2 -> 9.8 ns, double 12.7 -> 12.1; -O3 -march=native float 8.9 -> 8.5).
+// The same operations, so the same bits.
+template <class T>  // float or double
+HAMILTON_DETAIL_INLINE quat<T> from_mat3_joined(const mat3<T>& m) noexcept {
+    quat<T> g;
+    if (rotation_to_rounding(m))
+        g = shepperd(m);
+    else
+        g = from_mat3_cold(m);
+    quat_v4<T> r;
+    std::memcpy(&r, &g, sizeof r);
+    quat<T> out;
+    std::memcpy(static_cast<void*>(&out), &r, sizeof r);
+    return out;
+}
+#endif
 }  // namespace detail
 
 namespace detail {
