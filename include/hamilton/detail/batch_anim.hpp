@@ -221,7 +221,7 @@ inline constexpr bool nlerp_soa_lanes = HAMILTON_DETAIL_NLERP_LANES && (fp_forma
 template <class T, std::size_t Bytes>
 struct lanes {
     typedef T v4 __attribute__((vector_size(Bytes)));
-    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    using U = same_width_int<T>;
     typedef U u4 __attribute__((vector_size(Bytes)));
     static constexpr std::size_t count = Bytes / sizeof(T);
 };

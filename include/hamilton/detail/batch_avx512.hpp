@@ -12,6 +12,7 @@
 #include "../config.hpp"
 #include "../vec3.hpp"
 #include "batch_point_map.hpp"
+#include "fp.hpp"
 
 // g++ on x86 with AVX-512 gets the batch loops written in GNU vector types (see map_soa_vectors and
 // map_aos_vectors); measured, they pay there and nowhere else (with SSE2 an unaligned load cannot be
@@ -115,7 +116,7 @@ struct aos_shuffle {
     using V = typename gnu_vector<T>::type;
     static constexpr std::size_t lanes = gnu_vector<T>::lanes;
     // A same-size integer vector, the mask type __builtin_shuffle takes.
-    using I = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    using I = same_width_int<T>;
     typedef I M __attribute__((vector_size(HAMILTON_DETAIL_VECTOR_BYTES)));
 
     // Flat input index of component c of the point in lane l of output vector k.

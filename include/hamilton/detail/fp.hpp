@@ -33,6 +33,14 @@ template <class T>
 inline constexpr bool is_real_v = std::is_same_v<T, float> || std::is_same_v<T, double> ||
                                   std::is_same_v<T, long double>;
 
+// The signed integer of a float's or a double's width (the lanes of bit masks and comparison
+// results in the vector code), and the pattern of its sign bit alone.
+template <class T>
+using same_width_int = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+template <class T>
+inline constexpr same_width_int<T> sign_bit_mask =
+    static_cast<same_width_int<T>>(std::uint64_t(1) << (8 * sizeof(T) - 1));
+
 // constexpr stand-ins for <cmath> functions that are not constexpr in C++17.
 template <class T>
 constexpr T abs(T v) noexcept {

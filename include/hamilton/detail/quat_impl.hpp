@@ -99,7 +99,7 @@ HAMILTON_DETAIL_INLINE Q product_lanes(const Q& p, const Q& q) noexcept {
     v4 a, b;  // loaded whole: built from the four components, clang assembled them in 5 shuffles
     std::memcpy(&a, &p.x, sizeof a);
     std::memcpy(&b, &q.x, sizeof b);
-    const i4 neg3 = {0, 0, 0, static_cast<int>(0x80000000u)};  // the sign bit of lane w
+    const i4 neg3 = {0, 0, 0, sign_bit_mask<float>};  // the sign bit of lane w
     const v4 b3330 = __builtin_bit_cast(v4, __builtin_bit_cast(i4, __builtin_shufflevector(b, b, 3, 3, 3, 0)) ^ neg3);
     const v4 b2011 = __builtin_bit_cast(v4, __builtin_bit_cast(i4, __builtin_shufflevector(b, b, 2, 0, 1, 1)) ^ neg3);
     const v4 r = (__builtin_shufflevector(a, a, 3, 3, 3, 3) * b + __builtin_shufflevector(a, a, 0, 1, 2, 0) * b3330) +

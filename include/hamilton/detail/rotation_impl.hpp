@@ -280,9 +280,8 @@ HAMILTON_DETAIL_INLINE bool mat3_pairs(const quat<T>& q, mat3_pair_parts<T>& o) 
     std::memcpy(&lo, &q.x, sizeof lo);
     std::memcpy(&hi, &q.z, sizeof hi);
     // The sign of -w as a bit flip, not a product with (-1, 1): the same value, off the multipliers.
-    typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
-    typedef U u2 __attribute__((vector_size(2 * sizeof(T))));
-    const u2 flip0 = {static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1)), 0};
+    typedef same_width_int<T> u2 __attribute__((vector_size(2 * sizeof(T))));
+    const u2 flip0 = {sign_bit_mask<T>, 0};
     const v2 ls = __builtin_shufflevector(lo, lo, 1, 0);  // y, x
     const v2 hs = __builtin_bit_cast(v2, __builtin_bit_cast(u2, __builtin_shufflevector(hi, hi, 1, 0)) ^ flip0);  // -w, z
     const v2 tl = lo * lo, th = hi * hi;                          // xx, yy and zz, ww
@@ -363,8 +362,7 @@ HAMILTON_DETAIL_INLINE mat4<T> to_mat4_lanes(const quat<T>& q, const vec3<T>& t)
 #if defined(__FMA__)
     // Lane 3 cleared by a bit mask (a zero lane written as a shuffle became an extract and an
     // insert per column).
-    typedef std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t> U;
-    typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
+    typedef same_width_int<T> u4 __attribute__((vector_size(4 * sizeof(T))));
     const u4 keep = {-1, -1, -1, 0};
     v4 c0 = {}, c1 = {};  // as in to_mat3_lanes
     T r22 = 0;
@@ -428,7 +426,7 @@ namespace detail {
 // matrix of t, the sums and the differences; the selects are bit masks.
 template <class T>
 HAMILTON_DETAIL_INLINE quat<T> shepperd_lanes(const mat3<T>& m) noexcept {
-    using U = std::conditional_t<sizeof(T) == 4, std::int32_t, std::int64_t>;
+    using U = same_width_int<T>;
     typedef T v4 __attribute__((vector_size(4 * sizeof(T))));
     typedef U u4 __attribute__((vector_size(4 * sizeof(T))));
     // Macros, not lambdas: a function taking a 32-byte vector changes the ABI without AVX (-Wpsabi).
@@ -440,7 +438,7 @@ HAMILTON_DETAIL_INLINE quat<T> shepperd_lanes(const mat3<T>& m) noexcept {
     const v4 p = __builtin_shufflevector(lo, hi, 1, 2, 5, 5);  // m10, m20, m21
     const v4 q = __builtin_shufflevector(lo, hi, 3, 6, 7, 7);  // m01, m02, m12
     const v4 sums = p + q;                                     // s01, s02, s12
-    const U sign = static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1));
+    const U sign = sign_bit_mask<T>;
     const u4 flip_y = {0, sign, 0, 0}, flip_yz = {0, sign, sign, 0}, flip_xz = {sign, 0, sign, 0},
              flip_xy = {sign, sign, 0, 0};
     const v4 pq = p - q, one = {T(1), T(1), T(1), T(1)};
