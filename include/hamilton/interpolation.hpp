@@ -66,12 +66,9 @@ HAMILTON_DETAIL_INLINE quat<T> nlerp_no_flip(const quat<T>& unit_a, const quat<T
 template <class T, class S, detail::if_arithmetic<S> = 0>
 HAMILTON_DETAIL_INLINE quat<T> nlerp(const quat<T>& unit_a, const quat<T>& unit_b, S t_any) noexcept {
     HAMILTON_ASSERT(detail::is_unit_quat(unit_a) && detail::is_unit_quat(unit_b));
-    const T t = static_cast<T>(t_any);
     // The sign of b nearest a, s = ±1, applied to the products: (t b) s is (t s) b exactly, and t b
-    // does not wait for dot(a, b). Zen 5, float, 1 Ki: 5.5 -> 4.4 ns with g++ -O2, which had not
-    // inlined nlerp before it was marked so, and (with normalize_lanes) 4.9 -> 4.3 with clang -O2.
-    const quat<T> tb = t * unit_b;
-    return normalize((T(1) - t) * unit_a + tb * detail::flip_sign(dot(unit_a, unit_b)));
+    // does not wait for dot(a, b); dot(a, b) and |blend|² summed pairwise (detail::nlerp_shortest).
+    return detail::nlerp_shortest(unit_a, unit_b, static_cast<T>(t_any));
 }
 
 /// The squad control point (Shoemake) of key cur between keys prev and next:

@@ -279,13 +279,13 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
         } else {
             s = splat(t[0]);
         }
-        const v4 c = x * bx + y * by + z * bz + w * bw + zero;  // dot(a, b) + 0, as flip_sign adds
+        const v4 c = (x * bx + z * bz) + (y * by + w * bw) + zero;  // nlerp_shortest's c + 0
         const v4 sb = __builtin_bit_cast(v4, __builtin_bit_cast(u4, s) ^ (__builtin_bit_cast(u4, c) & sign));
         const v4 sa = one - s;
         const v4 xa = sa * x, ya = sa * y, za = sa * z, wa = sa * w;  // each product its own statement,
         const v4 xb = sb * bx, yb = sb * by, zb = sb * bz, wb = sb * bw;  // as nlerp()'s operators
         const v4 e0 = xa + xb, e1 = ya + yb, e2 = za + zb, e3 = wa + wb;
-        const v4 nn = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3;  // length_squared(e)
+        const v4 nn = (e0 * e0 + e2 * e2) + (e1 * e1 + e3 * e3);  // |e|², summed as nlerp_shortest
         in_range &= __builtin_bit_cast(u4, nn >= lo4) & __builtin_bit_cast(u4, nn <= hi4);
         std::memcpy(ex + i, &e0, sizeof e0);
         std::memcpy(ey + i, &e1, sizeof e1);
@@ -432,18 +432,10 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
     } else if constexpr (nlerp_lanes<T>) {
         bad = nlerp_block(a, b, t, out, bulk, TS);
     } else {
-        // nlerp(): (1 - t) a + t b' with b' the sign of b nearest a (detail::align), normalized.
-        quat<T> blend[anim_chunk];
-        T n[anim_chunk];
-        for (std::size_t i = 0; i < bulk; ++i) {
-            const quat<T> p = load(a, i), q = load(b, i);
-            const T s = t[i * TS];
-            const quat<T> e = (T(1) - s) * p + s * (dot(p, q) < T(0) ? -q : q);
-            store(blend, i, e);
-            n[i] = length_squared(e);
-            bad |= out_of_range(n[i]);
-        }
-        divide_by_sqrt(blend, n, out, m);
+        // nlerp() itself, element by element: its packed form (nlerp_shortest) ran double without
+        // AVX at 4.5 ns an element against 7.1 for the blends and lengths in arrays, then divided
+        // (Zen 5, 1 Ki, g++ -O2).
+        for (std::size_t i = 0; i < bulk; ++i) store(out, i, nlerp(load(a, i), load(b, i), t[i * TS]));
     }
     return bad;
 }

@@ -11,6 +11,7 @@
 
 #include "fp.hpp"
 #include "functions_impl.hpp"  // product_mod
+#include "quat_impl.hpp"       // quat_v4, divided, normalize_guarded
 #include "vec3_impl.hpp"       // max_abs
 
 namespace hamilton {
@@ -232,6 +233,86 @@ inline T flip_sign(T c) noexcept {
 template <class T>
 inline quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
     return q * flip_sign(dot(p, q));
+}
+
+// nlerp's arithmetic: e = (1 - t) a + (t b) s with s = flip_sign(c), c = dot(a, b), then e / |e|.
+// c and |e|² are summed pairwise, (x x' + z z') + (y y' + w w'), with the products not fused: in
+// one vector of lanes that sum is two shuffles and two additions, and lands in every lane (the sign
+// to flip tb by, the length to divide by), where the left-to-right dot() and length_squared() took a
+// shuffle and a scalar operation a term (Zen 5, float, 1 Ki: g++ -O2 4.4 -> 2.8 ns, g++ -O3
+// -march=native 3.7 -> 2.6; double g++ -O3 -march=native 4.0 -> 3.3). The pairwise sum's error bound
+// is the smaller. The scalar form below is the same arithmetic, so every path gives the same bits
+// wherever nothing contracts; nlerp's batch kernels sum in this order too.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && HAMILTON_DETAIL_HAS_BIT_CAST && \
+    !defined(HAMILTON_NO_GNU_VECTORS)
+#if __has_builtin(__builtin_shufflevector)
+#define HAMILTON_DETAIL_NLERP_PACKED 1
+#endif
+#endif
+#ifndef HAMILTON_DETAIL_NLERP_PACKED
+#define HAMILTON_DETAIL_NLERP_PACKED 0
+#endif
+#if HAMILTON_DETAIL_NLERP_PACKED
+// r = (v0 + v2) + (v1 + v3) in every lane. Through a reference: returning a 32-byte vector changes
+// the ABI without AVX (-Wpsabi).
+template <class V>
+HAMILTON_DETAIL_INLINE void pair_sum_lanes(const V& v, V& r) noexcept {
+    const V s = v + __builtin_shufflevector(v, v, 2, 3, 0, 1);
+    r = s + __builtin_shufflevector(s, s, 1, 0, 3, 2);
+}
+#endif
+template <class T>
+HAMILTON_DETAIL_INLINE quat<T> nlerp_shortest(const quat<T>& a, const quat<T>& b, T t) noexcept {
+#if HAMILTON_DETAIL_NLERP_PACKED
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        using v4 = quat_v4<T>;
+        using U = same_width_int<T>;
+        typedef U u4 __attribute__((vector_size(sizeof(v4))));
+        const T u = T(1) - t;
+        const v4 zero{}, tv = {t, t, t, t}, uv = {u, u, u, u};
+        const u4 sign = {sign_bit_mask<T>, sign_bit_mask<T>, sign_bit_mask<T>, sign_bit_mask<T>};
+        v4 va, vb, c, n;
+        std::memcpy(&va, &a.x, sizeof va);
+        std::memcpy(&vb, &b.x, sizeof vb);
+        pair_sum_lanes(va * vb, c);
+        c = c + zero;  // as flip_sign adds
+        const v4 tb = tv * vb;
+        const v4 sb = __builtin_bit_cast(v4, __builtin_bit_cast(u4, tb) ^ (__builtin_bit_cast(u4, c) & sign));
+        const v4 ua = uv * va;  // its own statement: (1 - t) a + tb s, as the operators on quat
+        const v4 e = ua + sb;
+        pair_sum_lanes(e * e, n);
+#if defined(__clang__)
+        // The quotient and the cold path's result joined as one vector and copied out whole, as
+        // normalize_lanes (clang otherwise splits and rejoins the quotient's halves: two shuffles).
+        v4 r;
+        if (squares_in_range(n[0])) {  // the common case, as normalize()
+            const T len = std::sqrt(n[0]);
+            const v4 lv = {len, len, len, len};
+            r = e / lv;
+        } else {
+            const quat<T> g = normalize_guarded(quat<T>{e[0], e[1], e[2], e[3]});
+            std::memcpy(&r, &g, sizeof r);
+        }
+        return quat_from_lanes<quat<T>>(r);
+#else
+        if (squares_in_range(n[0])) {  // the common case, as normalize()
+            const T len = std::sqrt(n[0]);
+            const v4 lv = {len, len, len, len};
+            const v4 r = e / lv;
+            return {r[0], r[1], r[2], r[3]};
+        }
+        return normalize_guarded(quat<T>{e[0], e[1], e[2], e[3]});
+#endif
+    } else
+#endif
+    {
+        const T c = (a.x * b.x + a.z * b.z) + (a.y * b.y + a.w * b.w);
+        const quat<T> tb = t * b;
+        const quat<T> e = (T(1) - t) * a + tb * flip_sign(c);
+        const T n = (e.x * e.x + e.z * e.z) + (e.y * e.y + e.w * e.w);
+        if (squares_in_range(n)) return divided(e, std::sqrt(n));
+        return normalize_guarded(e);
+    }
 }
 
 
