@@ -236,13 +236,15 @@ inline quat<T> align(const quat<T>& p, const quat<T>& q) noexcept {
 }
 
 // nlerp's arithmetic: e = (1 - t) a + (t b) s with s = flip_sign(c), c = dot(a, b), then e / |e|.
-// c and |e|² are summed pairwise, (x x' + z z') + (y y' + w w'), with the products not fused: in
-// one vector of lanes that sum is two shuffles and two additions, and lands in every lane (the sign
-// to flip tb by, the length to divide by), where the left-to-right dot() and length_squared() took a
-// shuffle and a scalar operation a term (Zen 5, float, 1 Ki: g++ -O2 4.4 -> 2.8 ns, g++ -O3
-// -march=native 3.7 -> 2.6; double g++ -O3 -march=native 4.0 -> 3.3). The pairwise sum's error bound
-// is the smaller. The scalar form below is the same arithmetic, so every path gives the same bits
-// wherever nothing contracts; nlerp's batch kernels sum in this order too.
+// c and |e|² are summed pairwise, (x x' + z z') + (y y' + w w'). In one vector of lanes that sum is
+// two shuffles and two additions and lands in every lane (the sign to flip tb by, the length to
+// divide by), where the left-to-right dot() and length_squared() took a shuffle and a scalar
+// operation a term (the benchmark's nlerp loop, Zen 5, float, 1 Ki: g++ -O2 4.4 -> 2.9 ns, clang -O2
+// 4.3 -> 2.8, -O3 -march=native 3.5-3.9 -> 2.6-2.7; double with AVX 4.0 -> 3.4-3.5; double without
+// AVX stays bound by its two divisions and a square root, 4.5 ns). Each product there also feeds a
+// shuffle, so no compiler fuses it. The pairwise sum's error bound is the smaller. The scalar form
+// below is the same arithmetic, so every path gives the same bits wherever nothing contracts;
+// nlerp's batch kernels sum in this order too.
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && HAMILTON_DETAIL_HAS_BIT_CAST && \
     !defined(HAMILTON_NO_GNU_VECTORS)
 #if __has_builtin(__builtin_shufflevector)
