@@ -256,7 +256,7 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
     // Two passes, every load before the first store: stores to out that a later load of a or b
     // would have to wait for (4 KiB apart, as large allocations often are) cost g++'s AVX code 3x.
     alignas(64) T ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk], n[anim_chunk];
-    const U sign = static_cast<U>(std::uint64_t(1) << (8 * sizeof(T) - 1));
+    const U sign = sign_bit_mask<T>;
     const v4 zero = splat(T(0)), one = splat(T(1));
     const v4 lo4 = splat(T(4) / (square_range<T>::limit * square_range<T>::limit));
     const v4 hi4 = splat(square_range<T>::limit * square_range<T>::limit);
