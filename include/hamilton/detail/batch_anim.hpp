@@ -788,90 +788,143 @@ HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out,
 #endif
 
 #if (defined(__SSE2__) || defined(_M_X64)) && !defined(__AVX__)
-#define HAMILTON_DETAIL_PALETTE_SSE_FLOAT 1
-// Four vec3 (the 12 floats from p, a = x0 y0 z0 x1, b = y1 z1 x2 y2, c = z2 x3 y3 z3) as x, y, z.
-inline void split_xyz4(__m128 a, __m128 b, __m128 c, __m128& x, __m128& y, __m128& z) noexcept {
+#define HAMILTON_DETAIL_PALETTE_SSE 1
+// The lane operations of palette_sse below, for float (4 lanes) and double (2 lanes).
+inline __m128 lane_mul(__m128 a, __m128 b) noexcept { return _mm_mul_ps(a, b); }
+inline __m128d lane_mul(__m128d a, __m128d b) noexcept { return _mm_mul_pd(a, b); }
+inline __m128 lane_add(__m128 a, __m128 b) noexcept { return _mm_add_ps(a, b); }
+inline __m128d lane_add(__m128d a, __m128d b) noexcept { return _mm_add_pd(a, b); }
+inline __m128 lane_sub(__m128 a, __m128 b) noexcept { return _mm_sub_ps(a, b); }
+inline __m128d lane_sub(__m128d a, __m128d b) noexcept { return _mm_sub_pd(a, b); }
+// is_near_unit's two compares of d = n - 1, NaN failing both, ANDed into ok.
+inline __m128 lane_near(__m128 ok, __m128 d, __m128 hi, __m128 lo) noexcept {
+    return _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(d, hi), _mm_cmpge_ps(d, lo)));
+}
+inline __m128d lane_near(__m128d ok, __m128d d, __m128d hi, __m128d lo) noexcept {
+    return _mm_and_pd(ok, _mm_and_pd(_mm_cmple_pd(d, hi), _mm_cmpge_pd(d, lo)));
+}
+inline bool lane_all(__m128 ok) noexcept { return _mm_movemask_ps(ok) == 0xf; }
+inline bool lane_all(__m128d ok) noexcept { return _mm_movemask_pd(ok) == 0x3; }
+inline __m128 lane_true(const float*) noexcept { return _mm_castsi128_ps(_mm_set1_epi32(-1)); }
+inline __m128d lane_true(const double*) noexcept { return _mm_castsi128_pd(_mm_set1_epi32(-1)); }
+inline __m128 lane_loadu(const float* p) noexcept { return _mm_loadu_ps(p); }
+inline __m128d lane_loadu(const double* p) noexcept { return _mm_loadu_pd(p); }
+
+// The quaternions p[0..lanes) as their x, y, z, w lanes.
+inline void split_quats(const float* p, __m128& x, __m128& y, __m128& z, __m128& w) noexcept {
+    x = _mm_loadu_ps(p), y = _mm_loadu_ps(p + 4), z = _mm_loadu_ps(p + 8), w = _mm_loadu_ps(p + 12);
+    _MM_TRANSPOSE4_PS(x, y, z, w);
+}
+inline void split_quats(const double* p, __m128d& x, __m128d& y, __m128d& z, __m128d& w) noexcept {
+    const __m128d a = _mm_loadu_pd(p), b = _mm_loadu_pd(p + 2), c = _mm_loadu_pd(p + 4), e = _mm_loadu_pd(p + 6);
+    x = _mm_unpacklo_pd(a, c), y = _mm_unpackhi_pd(a, c), z = _mm_unpacklo_pd(b, e), w = _mm_unpackhi_pd(b, e);
+}
+// The vec3 p[0..lanes), packed x y z x y z ...: 12 floats (x0 y0 z0 x1, y1 z1 x2 y2, z2 x3 y3 z3)
+// or 6 doubles (x0 y0, z0 x1, y1 z1) in three loads. Two structs, not a template: g++ warns that
+// a vector type as a template argument drops its attributes (-Wignored-attributes).
+struct xyz_lanes_ps {
+    __m128 a, b, c;
+};
+struct xyz_lanes_pd {
+    __m128d a, b, c;
+};
+inline xyz_lanes_ps load_xyz(const float* p) noexcept {
+    return {_mm_loadu_ps(p), _mm_loadu_ps(p + 4), _mm_loadu_ps(p + 8)};
+}
+inline xyz_lanes_pd load_xyz(const double* p) noexcept {
+    return {_mm_loadu_pd(p), _mm_loadu_pd(p + 2), _mm_loadu_pd(p + 4)};
+}
+// Those vec3 as their x, y, z lanes.
+inline void split_xyz(const xyz_lanes_ps& v, __m128& x, __m128& y, __m128& z) noexcept {
+    const __m128 a = v.a, b = v.b, c = v.c;
     x = _mm_shuffle_ps(a, _mm_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 3, 0));
     y = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)),
                        _MM_SHUFFLE(2, 0, 2, 0));
     z = _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 3, 0)),
                        _MM_SHUFFLE(1, 0, 2, 0));
 }
+inline void split_xyz(const xyz_lanes_pd& v, __m128d& x, __m128d& y, __m128d& z) noexcept {
+    x = _mm_shuffle_pd(v.a, v.b, 2), y = _mm_shuffle_pd(v.a, v.c, 1), z = _mm_shuffle_pd(v.b, v.c, 2);
+}
+// Those vec3 as column 3 of each lane's mat4, (t.x, t.y, t.z, 1), at o + 12 + 16 j.
+template <bool Stream>
+inline void store_translations(const xyz_lanes_ps& v, float* o) noexcept {
+    const __m128 one = _mm_set1_ps(1.0f), a = v.a, b = v.b, c = v.c;
+    store_block<Stream>(o + 12, _mm_shuffle_ps(a, _mm_shuffle_ps(a, one, _MM_SHUFFLE(0, 0, 2, 2)), _MM_SHUFFLE(2, 0, 1, 0)));
+    store_block<Stream>(o + 28, _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 3, 3)),
+                                               _mm_shuffle_ps(b, one, _MM_SHUFFLE(0, 0, 1, 1)), _MM_SHUFFLE(2, 0, 2, 0)));
+    store_block<Stream>(o + 44, _mm_shuffle_ps(b, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 0, 0)), _MM_SHUFFLE(2, 0, 3, 2)));
+    store_block<Stream>(o + 60, _mm_shuffle_ps(c, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 3, 3)), _MM_SHUFFLE(2, 0, 2, 1)));
+}
+template <bool Stream>
+inline void store_translations(const xyz_lanes_pd& v, double* o) noexcept {
+    const __m128d one = _mm_set1_pd(1.0);
+    store_block<Stream>(o + 12, v.a);                          // x0 y0
+    store_block<Stream>(o + 14, _mm_move_sd(one, v.b));        // z0 1
+    store_block<Stream>(o + 28, _mm_shuffle_pd(v.b, v.c, 1));  // x1 y1
+    store_block<Stream>(o + 30, _mm_unpackhi_pd(v.c, one));    // z1 1
+}
 
-// The float palette in 16-byte vectors, in one pass: four quaternions transposed into x, y, z, w
-// registers, to_mat3's fast path on them (scaled_rotation_matrix's operations in its order, so the
+// The palette in 16-byte vectors, in one pass: 4 (float) or 2 (double) quaternions split into x, y,
+// z, w lanes, to_mat3's fast path on them (scaled_rotation_matrix's operations in its order, so the
 // same bits), and the entries transposed straight into the output. At this width the three-pass
-// form below spent more on its passes' loads and stores than on the arithmetic (Zen 5, 1 Ki mat4:
-// 2.60 against 2.04 ns with g++ -O2, 2.93 against 2.66 with clang -O2). Returns the cold-path
-// flags as palette_kernel does.
-template <palette_scale S, palette_layout L, bool Stream>
-HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse_float(const quat<float>* q, const vec3<float>* t,
-                                                                const float* uniform, const vec3<float>* axes,
-                                                                float* out, std::size_t m) noexcept {
-    static_assert(sizeof(quat<float>) == 16 && sizeof(vec3<float>) == 12, "packed x, y, z(, w)");
-    const float* qf = &q->x;
-    const float* tf = &t->x;
-    const __m128 one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f), zero = _mm_setzero_ps();
-    const __m128 hi = _mm_set1_ps(near_unit<float>), lo = _mm_set1_ps(-near_unit<float>);
-    __m128 ok = _mm_castsi128_ps(_mm_set1_epi32(-1));
-    for (std::size_t i = 0; i < m; i += 4) {
-        __m128 x = _mm_loadu_ps(qf + 4 * i), y = _mm_loadu_ps(qf + 4 * i + 4), z = _mm_loadu_ps(qf + 4 * i + 8),
-               w = _mm_loadu_ps(qf + 4 * i + 12);
-        _MM_TRANSPOSE4_PS(x, y, z, w);
-        const __m128 xx = _mm_mul_ps(x, x), yy = _mm_mul_ps(y, y), zz = _mm_mul_ps(z, z);
-        const __m128 n = _mm_add_ps(_mm_add_ps(xx, yy), _mm_add_ps(zz, _mm_mul_ps(w, w)));  // rotation_norm
-        const __m128 d = _mm_sub_ps(n, one);  // is_near_unit: both compares, NaN fails them
-        ok = _mm_and_ps(ok, _mm_and_ps(_mm_cmple_ps(d, hi), _mm_cmpge_ps(d, lo)));
-        const __m128 s = _mm_mul_ps(two, _mm_sub_ps(two, n));  // near_unit_two_over
-        const __m128 xy = _mm_mul_ps(x, y), xz = _mm_mul_ps(x, z), yz = _mm_mul_ps(y, z);
-        const __m128 wx = _mm_mul_ps(w, x), wy = _mm_mul_ps(w, y), wz = _mm_mul_ps(w, z);
-        __m128 e0 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(yy, zz))), e1 = _mm_mul_ps(s, _mm_add_ps(xy, wz)),
-               e2 = _mm_mul_ps(s, _mm_sub_ps(xz, wy));
-        __m128 e3 = _mm_mul_ps(s, _mm_sub_ps(xy, wz)), e4 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(xx, zz))),
-               e5 = _mm_mul_ps(s, _mm_add_ps(yz, wx));
-        __m128 e6 = _mm_mul_ps(s, _mm_add_ps(xz, wy)), e7 = _mm_mul_ps(s, _mm_sub_ps(yz, wx)),
-               e8 = _mm_sub_ps(one, _mm_mul_ps(s, _mm_add_ps(xx, yy)));
+// form below spent more on its passes' loads and stores than on the arithmetic (Zen 5, 1 Ki mat4,
+// float: 2.60 against 2.04 ns with g++ -O2, 2.93 against 2.66 with clang -O2), and double element
+// by element left the vector units half idle (mat4: 3.98 ns with g++ -O2 against GLM's 3.18).
+// Returns the cold-path flags as palette_kernel does.
+template <palette_scale S, palette_layout L, bool Stream, class T>
+HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse(const quat<T>* q, const vec3<T>* t, const T* uniform,
+                                                          const vec3<T>* axes, T* out, std::size_t m) noexcept {
+    static_assert(sizeof(quat<T>) == 4 * sizeof(T) && sizeof(vec3<T>) == 3 * sizeof(T), "packed x, y, z(, w)");
+    constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
+    const T* qf = &q->x;
+    const T* tf = &t->x;
+    const auto one = splat_block(T(1)), two = splat_block(T(2)), zero = splat_block(T(0));
+    const auto hi = splat_block(near_unit<T>), lo = splat_block(-near_unit<T>);
+    auto ok = lane_true(qf);
+    for (std::size_t i = 0; i < m; i += w) {
+        decltype(ok) x, y, z, qw;
+        split_quats(qf + 4 * i, x, y, z, qw);
+        const auto xx = lane_mul(x, x), yy = lane_mul(y, y), zz = lane_mul(z, z);
+        const auto n = lane_add(lane_add(xx, yy), lane_add(zz, lane_mul(qw, qw)));  // rotation_norm
+        ok = lane_near(ok, lane_sub(n, one), hi, lo);
+        const auto s = lane_mul(two, lane_sub(two, n));  // near_unit_two_over
+        const auto xy = lane_mul(x, y), xz = lane_mul(x, z), yz = lane_mul(y, z);
+        const auto wx = lane_mul(qw, x), wy = lane_mul(qw, y), wz = lane_mul(qw, z);
+        auto e0 = lane_sub(one, lane_mul(s, lane_add(yy, zz))), e1 = lane_mul(s, lane_add(xy, wz)),
+             e2 = lane_mul(s, lane_sub(xz, wy));
+        auto e3 = lane_mul(s, lane_sub(xy, wz)), e4 = lane_sub(one, lane_mul(s, lane_add(xx, zz))),
+             e5 = lane_mul(s, lane_add(yz, wx));
+        auto e6 = lane_mul(s, lane_add(xz, wy)), e7 = lane_mul(s, lane_sub(yz, wx)),
+             e8 = lane_sub(one, lane_mul(s, lane_add(xx, yy)));
         if constexpr (S != palette_scale::none) {  // scale_columns: entry * scale
-            __m128 s0, s1, s2;
-            if constexpr (S == palette_scale::uniform) {
-                s0 = s1 = s2 = _mm_loadu_ps(uniform + i);
-            } else {
-                const float* af = &axes->x + 3 * i;
-                split_xyz4(_mm_loadu_ps(af), _mm_loadu_ps(af + 4), _mm_loadu_ps(af + 8), s0, s1, s2);
-            }
-            e0 = _mm_mul_ps(e0, s0), e1 = _mm_mul_ps(e1, s0), e2 = _mm_mul_ps(e2, s0);
-            e3 = _mm_mul_ps(e3, s1), e4 = _mm_mul_ps(e4, s1), e5 = _mm_mul_ps(e5, s1);
-            e6 = _mm_mul_ps(e6, s2), e7 = _mm_mul_ps(e7, s2), e8 = _mm_mul_ps(e8, s2);
+            decltype(ok) s0, s1, s2;
+            if constexpr (S == palette_scale::uniform) s0 = s1 = s2 = lane_loadu(uniform + i);
+            else split_xyz(load_xyz(&axes->x + 3 * i), s0, s1, s2);
+            e0 = lane_mul(e0, s0), e1 = lane_mul(e1, s0), e2 = lane_mul(e2, s0);
+            e3 = lane_mul(e3, s1), e4 = lane_mul(e4, s1), e5 = lane_mul(e5, s1);
+            e6 = lane_mul(e6, s2), e7 = lane_mul(e7, s2), e8 = lane_mul(e8, s2);
         }
-        const __m128 a = _mm_loadu_ps(tf + 3 * i), b = _mm_loadu_ps(tf + 3 * i + 4), c = _mm_loadu_ps(tf + 3 * i + 8);
+        const auto tl = load_xyz(tf + 3 * i);
         if constexpr (L == palette_layout::mat4_columns) {
-            float* o = out + 16 * i;
+            T* o = out + 16 * i;
             transpose_store<Stream>(e0, e1, e2, zero, o, 16);
             transpose_store<Stream>(e3, e4, e5, zero, o + 4, 16);
             transpose_store<Stream>(e6, e7, e8, zero, o + 8, 16);
-            // Column 3 of each matrix, (t.x, t.y, t.z, 1), from the three loads directly.
-            store_block<Stream>(o + 12, _mm_shuffle_ps(a, _mm_shuffle_ps(a, one, _MM_SHUFFLE(0, 0, 2, 2)),
-                                                       _MM_SHUFFLE(2, 0, 1, 0)));
-            store_block<Stream>(o + 28, _mm_shuffle_ps(_mm_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 3, 3)),
-                                                       _mm_shuffle_ps(b, one, _MM_SHUFFLE(0, 0, 1, 1)),
-                                                       _MM_SHUFFLE(2, 0, 2, 0)));
-            store_block<Stream>(o + 44, _mm_shuffle_ps(b, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 0, 0)),
-                                                       _MM_SHUFFLE(2, 0, 3, 2)));
-            store_block<Stream>(o + 60, _mm_shuffle_ps(c, _mm_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 3, 3)),
-                                                       _MM_SHUFFLE(2, 0, 2, 1)));
+            store_translations<Stream>(tl, o);
         } else {
-            __m128 tx, ty, tz;
-            split_xyz4(a, b, c, tx, ty, tz);
-            float* o = out + 12 * i;
+            decltype(ok) tx, ty, tz;
+            split_xyz(tl, tx, ty, tz);
+            T* o = out + 12 * i;
             transpose_store<Stream>(e0, e3, e6, tx, o, 12);
             transpose_store<Stream>(e1, e4, e7, ty, o + 4, 12);
             transpose_store<Stream>(e2, e5, e8, tz, o + 8, 12);
         }
     }
-    return static_cast<unsigned>(_mm_movemask_ps(ok) != 0xf);
+    return static_cast<unsigned>(!lane_all(ok));
 }
 #else
-#define HAMILTON_DETAIL_PALETTE_SSE_FLOAT 0
+#define HAMILTON_DETAIL_PALETTE_SSE 0
 #endif
 
 // Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
@@ -885,9 +938,18 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
     Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
     const std::size_t bulk = m & ~std::size_t(15);
+#if HAMILTON_DETAIL_PALETTE_SSE
+    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+        T* d;
+        if constexpr (L == palette_layout::mat4_columns) d = out->data;
+        else d = out;
+        return palette_sse<S, L, Stream>(q, t, uniform, axes, d, bulk);
+    }
+#endif
 #if !defined(__AVX__)
-    // double in 16-byte vectors: the three passes cost more than the arithmetic they let the compiler
-    // vectorize (measured, g++ -O2: 5.1 ns against 4.1 ns a matrix); one pass, element by element.
+    // double in 16-byte vectors without SSE2 intrinsics: the three passes cost more than the
+    // arithmetic they let the compiler vectorize (measured, g++ -O2: 5.1 ns against 4.1 ns a
+    // matrix); one pass, element by element.
     if constexpr (std::is_same_v<T, double>) {
         unsigned bad = 0;
         for (std::size_t i = 0; i < bulk; ++i) {
@@ -899,14 +961,6 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
             write_palette<L>(out, i, r, vec3<T>{t[i].x, t[i].y, t[i].z});
         }
         return bad;
-    }
-#endif
-#if HAMILTON_DETAIL_PALETTE_SSE_FLOAT
-    if constexpr (std::is_same_v<T, float>) {
-        float* d;
-        if constexpr (L == palette_layout::mat4_columns) d = out->data;
-        else d = out;
-        return palette_sse_float<S, L, Stream>(q, t, uniform, axes, d, bulk);
     }
 #endif
     alignas(64) T qx[anim_chunk], qy[anim_chunk], qz[anim_chunk], qw[anim_chunk];
