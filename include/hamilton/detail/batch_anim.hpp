@@ -811,11 +811,11 @@ inline __m128 lane_loadu(const float* p) noexcept { return _mm_loadu_ps(p); }
 inline __m128d lane_loadu(const double* p) noexcept { return _mm_loadu_pd(p); }
 
 // The quaternions p[0..lanes) as their x, y, z, w lanes.
-inline void split_quats(const float* p, __m128& x, __m128& y, __m128& z, __m128& w) noexcept {
+inline void load_quat_lanes(const float* p, __m128& x, __m128& y, __m128& z, __m128& w) noexcept {
     x = _mm_loadu_ps(p), y = _mm_loadu_ps(p + 4), z = _mm_loadu_ps(p + 8), w = _mm_loadu_ps(p + 12);
     _MM_TRANSPOSE4_PS(x, y, z, w);
 }
-inline void split_quats(const double* p, __m128d& x, __m128d& y, __m128d& z, __m128d& w) noexcept {
+inline void load_quat_lanes(const double* p, __m128d& x, __m128d& y, __m128d& z, __m128d& w) noexcept {
     const __m128d a = _mm_loadu_pd(p), b = _mm_loadu_pd(p + 2), c = _mm_loadu_pd(p + 4), e = _mm_loadu_pd(p + 6);
     x = _mm_unpacklo_pd(a, c), y = _mm_unpackhi_pd(a, c), z = _mm_unpacklo_pd(b, e), w = _mm_unpackhi_pd(b, e);
 }
@@ -884,7 +884,7 @@ HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse(const quat<T>* q, cons
     auto ok = lane_true(qf);
     for (std::size_t i = 0; i < m; i += w) {
         decltype(ok) x, y, z, qw;
-        split_quats(qf + 4 * i, x, y, z, qw);
+        load_quat_lanes(qf + 4 * i, x, y, z, qw);
         const auto xx = lane_mul(x, x), yy = lane_mul(y, y), zz = lane_mul(z, z);
         const auto n = lane_add(lane_add(xx, yy), lane_add(zz, lane_mul(qw, qw)));  // rotation_norm
         ok = lane_near(ok, lane_sub(n, one), hi, lo);
