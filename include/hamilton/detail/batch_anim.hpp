@@ -432,10 +432,11 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
     } else if constexpr (nlerp_lanes<T>) {
         bad = nlerp_block(a, b, t, out, bulk, TS);
     } else {
-        // nlerp() itself, element by element: its packed form (nlerp_shortest) ran double without
-        // AVX at 4.5 ns an element against 7.1 for the blends and lengths in arrays, then divided
-        // (Zen 5, 1 Ki, g++ -O2).
-        for (std::size_t i = 0; i < bulk; ++i) store(out, i, nlerp(load(a, i), load(b, i), t[i * TS]));
+        // nlerp()'s arithmetic, element by element (nlerp_shortest: the caller has checked that the
+        // inputs are unit, so not again per element): its packed form ran double without AVX at
+        // 4.5 ns an element against 7.1 for the blends and lengths in arrays, then divided (Zen 5,
+        // 1 Ki, g++ -O2).
+        for (std::size_t i = 0; i < bulk; ++i) store(out, i, nlerp_shortest(load(a, i), load(b, i), t[i * TS]));
     }
     return bad;
 }
