@@ -788,9 +788,12 @@ HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out,
 }
 #endif
 
+// palette_lanes below runs on the lane operations of one of two sets: 1, float (4 lanes) and double
+// (2 lanes) in 16-byte vectors, without AVX; 2, float (8 lanes) and double (4 lanes) in 32-byte
+// vectors, with AVX, AVX-512 included (64-byte vectors not tried: each 16-byte piece of the output
+// would be one more extract from them).
 #if (defined(__SSE2__) || defined(_M_X64)) && !defined(__AVX__)
-#define HAMILTON_DETAIL_PALETTE_SSE 1
-// The lane operations of palette_sse below, for float (4 lanes) and double (2 lanes).
+#define HAMILTON_DETAIL_PALETTE_LANES 1
 inline __m128 lane_mul(__m128 a, __m128 b) noexcept { return _mm_mul_ps(a, b); }
 inline __m128d lane_mul(__m128d a, __m128d b) noexcept { return _mm_mul_pd(a, b); }
 inline __m128 lane_add(__m128 a, __m128 b) noexcept { return _mm_add_ps(a, b); }
@@ -810,6 +813,8 @@ inline __m128 lane_true(const float*) noexcept { return _mm_castsi128_ps(_mm_set
 inline __m128d lane_true(const double*) noexcept { return _mm_castsi128_pd(_mm_set1_epi32(-1)); }
 inline __m128 lane_loadu(const float* p) noexcept { return _mm_loadu_ps(p); }
 inline __m128d lane_loadu(const double* p) noexcept { return _mm_loadu_pd(p); }
+inline __m128 lane_set1(const float*, float v) noexcept { return _mm_set1_ps(v); }
+inline __m128d lane_set1(const double*, double v) noexcept { return _mm_set1_pd(v); }
 
 // The quaternions p[0..lanes) as their x, y, z, w lanes.
 inline void load_quat_lanes(const float* p, __m128& x, __m128& y, __m128& z, __m128& w) noexcept {
@@ -866,23 +871,169 @@ inline void store_translations(const xyz_lanes_pd& v, double* o) noexcept {
     store_block<Stream>(o + 30, _mm_unpackhi_pd(v.c, one));    // z1 1
 }
 
-// The palette in 16-byte vectors, in one pass: 4 (float) or 2 (double) quaternions split into x, y,
-// z, w lanes, to_mat3's fast path on them (scaled_rotation_matrix's operations in its order, so the
-// same bits), and the entries transposed straight into the output. At this width the three-pass
-// form below spent more on its passes' loads and stores than on the arithmetic (Zen 5, 1 Ki mat4,
-// float: 2.60 against 2.04 ns with g++ -O2, 2.93 against 2.66 with clang -O2), and double element
-// by element left the vector units half idle (mat4: 3.98 ns with g++ -O2 against GLM's 3.18).
+#elif defined(__AVX__)
+#define HAMILTON_DETAIL_PALETTE_LANES 2
+// The lane operations for float (8 lanes) and double (4 lanes).
+inline __m256 lane_mul(__m256 a, __m256 b) noexcept { return _mm256_mul_ps(a, b); }
+inline __m256d lane_mul(__m256d a, __m256d b) noexcept { return _mm256_mul_pd(a, b); }
+inline __m256 lane_add(__m256 a, __m256 b) noexcept { return _mm256_add_ps(a, b); }
+inline __m256d lane_add(__m256d a, __m256d b) noexcept { return _mm256_add_pd(a, b); }
+inline __m256 lane_sub(__m256 a, __m256 b) noexcept { return _mm256_sub_ps(a, b); }
+inline __m256d lane_sub(__m256d a, __m256d b) noexcept { return _mm256_sub_pd(a, b); }
+// is_near_unit's two compares (ordered: NaN fails both), ANDed into ok.
+inline __m256 lane_near(__m256 ok, __m256 d, __m256 hi, __m256 lo) noexcept {
+    return _mm256_and_ps(ok, _mm256_and_ps(_mm256_cmp_ps(d, hi, _CMP_LE_OQ), _mm256_cmp_ps(d, lo, _CMP_GE_OQ)));
+}
+inline __m256d lane_near(__m256d ok, __m256d d, __m256d hi, __m256d lo) noexcept {
+    return _mm256_and_pd(ok, _mm256_and_pd(_mm256_cmp_pd(d, hi, _CMP_LE_OQ), _mm256_cmp_pd(d, lo, _CMP_GE_OQ)));
+}
+inline bool lane_all(__m256 ok) noexcept { return _mm256_movemask_ps(ok) == 0xff; }
+inline bool lane_all(__m256d ok) noexcept { return _mm256_movemask_pd(ok) == 0xf; }
+inline __m256 lane_true(const float*) noexcept { return _mm256_castsi256_ps(_mm256_set1_epi32(-1)); }
+inline __m256d lane_true(const double*) noexcept { return _mm256_castsi256_pd(_mm256_set1_epi32(-1)); }
+inline __m256 lane_loadu(const float* p) noexcept { return _mm256_loadu_ps(p); }
+inline __m256d lane_loadu(const double* p) noexcept { return _mm256_loadu_pd(p); }
+inline __m256 lane_set1(const float*, float v) noexcept { return _mm256_set1_ps(v); }
+inline __m256d lane_set1(const double*, double v) noexcept { return _mm256_set1_pd(v); }
+// A whole 32-byte store, or streamed as two 16-byte halves: the output need only be 16-byte
+// aligned to stream, as with SSE2 (a 16-byte aligned mat4<double> array is not always 32-byte aligned).
+template <bool Stream>
+inline void store_block(double* p, __m256d v) noexcept {
+    if constexpr (Stream) {
+        _mm_stream_pd(p, _mm256_castpd256_pd128(v));
+        _mm_stream_pd(p + 2, _mm256_extractf128_pd(v, 1));
+    } else {
+        _mm256_storeu_pd(p, v);
+    }
+}
+// Four elements: d + j * stride gets (a[j], b[j], c[j], e[j]) (unpacks in each 16-byte half,
+// then the halves exchanged).
+template <bool Stream>
+inline void transpose_store(__m256d a, __m256d b, __m256d c, __m256d e, double* d, std::size_t stride) noexcept {
+    const __m256d t0 = _mm256_unpacklo_pd(a, b), t1 = _mm256_unpackhi_pd(a, b);  // a0 b0 a2 b2, a1 b1 a3 b3
+    const __m256d t2 = _mm256_unpacklo_pd(c, e), t3 = _mm256_unpackhi_pd(c, e);
+    store_block<Stream>(d, _mm256_permute2f128_pd(t0, t2, 0x20));
+    store_block<Stream>(d + stride, _mm256_permute2f128_pd(t1, t3, 0x20));
+    store_block<Stream>(d + 2 * stride, _mm256_permute2f128_pd(t0, t2, 0x31));
+    store_block<Stream>(d + 3 * stride, _mm256_permute2f128_pd(t1, t3, 0x31));
+}
+// The quaternions p[0..4) as their x, y, z, w lanes: 16-byte halves paired by loads (x0 y0 | x2 y2),
+// (x1 y1 | x3 y3), and the same for z, w, then one unpack for each component.
+inline __m256d load_pair(const double* lo, const double* hi) noexcept {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
+}
+inline void load_quat_lanes(const double* p, __m256d& x, __m256d& y, __m256d& z, __m256d& w) noexcept {
+    const __m256d a = load_pair(p, p + 8), b = load_pair(p + 4, p + 12);
+    const __m256d c = load_pair(p + 2, p + 10), e = load_pair(p + 6, p + 14);
+    x = _mm256_unpacklo_pd(a, b), y = _mm256_unpackhi_pd(a, b), z = _mm256_unpacklo_pd(c, e), w = _mm256_unpackhi_pd(c, e);
+}
+// The vec3 p[0..4): a = (x0 y0 z0 x1), b = (y1 z1 x2 y2), c = (z2 x3 y3 z3), and the loads at p + 3
+// and p + 6, (x1 y1 z1 x2) and (x2 y2 z2 x3), for the mat4 translation columns (unused ones are
+// dropped by the compiler).
+struct xyz_lanes_pd4 {
+    __m256d a, b, c, a1, a2;
+};
+inline xyz_lanes_pd4 load_xyz(const double* p) noexcept {
+    return {_mm256_loadu_pd(p), _mm256_loadu_pd(p + 4), _mm256_loadu_pd(p + 8), _mm256_loadu_pd(p + 3),
+            _mm256_loadu_pd(p + 6)};
+}
+inline void split_xyz(const xyz_lanes_pd4& v, __m256d& x, __m256d& y, __m256d& z) noexcept {
+    const __m256d u = _mm256_blend_pd(v.a, v.b, 0xc);            // x0 y0 | x2 y2
+    const __m256d s = _mm256_permute2f128_pd(v.a, v.c, 0x21);    // z0 x1 | z2 x3
+    const __m256d r = _mm256_blend_pd(v.b, v.c, 0xc);            // y1 z1 | y3 z3
+    x = _mm256_shuffle_pd(u, s, 0xa), y = _mm256_shuffle_pd(u, r, 0x5), z = _mm256_shuffle_pd(s, r, 0xa);
+}
+// Column 3 of each lane's mat4, (t.x, t.y, t.z, 1), at o + 12 + 16 j.
+template <bool Stream>
+inline void store_translations(const xyz_lanes_pd4& v, double* o) noexcept {
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m256d last = _mm256_shuffle_pd(v.c, _mm256_permute2f128_pd(v.c, v.c, 0x01), 0x5);  // x3 y3 z3 z2
+    store_block<Stream>(o + 12, _mm256_blend_pd(v.a, one, 0x8));
+    store_block<Stream>(o + 28, _mm256_blend_pd(v.a1, one, 0x8));
+    store_block<Stream>(o + 44, _mm256_blend_pd(v.a2, one, 0x8));
+    store_block<Stream>(o + 60, _mm256_blend_pd(last, one, 0x8));
+}
+// float in 32-byte vectors: eight quaternions as two groups of four, one in each 16-byte half
+// (lanes 0-3 elements 0-3, lanes 4-7 elements 4-7), so every transpose is SSE's 4 x 4 one in both
+// halves at once, and each half is stored where its element goes.
+// (p[0..4) | p[hi..hi + 4)).
+inline __m256 load_pair(const float* lo, const float* hi) noexcept {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+}
+template <bool Stream>
+inline void store_halves(float* lo, float* hi, __m256 v) noexcept {
+    store_block<Stream>(lo, _mm256_castps256_ps128(v));
+    store_block<Stream>(hi, _mm256_extractf128_ps(v, 1));
+}
+// _MM_TRANSPOSE4_PS in each half.
+inline void transpose_halves(__m256& a, __m256& b, __m256& c, __m256& e) noexcept {
+    const __m256 t0 = _mm256_unpacklo_ps(a, b), t1 = _mm256_unpacklo_ps(c, e);
+    const __m256 t2 = _mm256_unpackhi_ps(a, b), t3 = _mm256_unpackhi_ps(c, e);
+    a = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(1, 0, 1, 0)), b = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(3, 2, 3, 2));
+    c = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 1, 0)), e = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(3, 2, 3, 2));
+}
+// Eight elements: d + j * stride gets (a[j], b[j], c[j], e[j]).
+template <bool Stream>
+inline void transpose_store(__m256 a, __m256 b, __m256 c, __m256 e, float* d, std::size_t stride) noexcept {
+    transpose_halves(a, b, c, e);
+    store_halves<Stream>(d, d + 4 * stride, a);
+    store_halves<Stream>(d + stride, d + 5 * stride, b);
+    store_halves<Stream>(d + 2 * stride, d + 6 * stride, c);
+    store_halves<Stream>(d + 3 * stride, d + 7 * stride, e);
+}
+inline void load_quat_lanes(const float* p, __m256& x, __m256& y, __m256& z, __m256& w) noexcept {
+    x = load_pair(p, p + 16), y = load_pair(p + 4, p + 20), z = load_pair(p + 8, p + 24), w = load_pair(p + 12, p + 28);
+    transpose_halves(x, y, z, w);
+}
+// The vec3 p[0..8) as SSE's three loads of four in each half: (p[0..4) | p[12..16)), and so on.
+struct xyz_lanes_ps8 {
+    __m256 a, b, c;
+};
+inline xyz_lanes_ps8 load_xyz(const float* p) noexcept {
+    return {load_pair(p, p + 12), load_pair(p + 4, p + 16), load_pair(p + 8, p + 20)};
+}
+// SSE's shuffles in both halves.
+inline void split_xyz(const xyz_lanes_ps8& v, __m256& x, __m256& y, __m256& z) noexcept {
+    const __m256 a = v.a, b = v.b, c = v.c;
+    x = _mm256_shuffle_ps(a, _mm256_shuffle_ps(b, c, _MM_SHUFFLE(1, 1, 2, 2)), _MM_SHUFFLE(2, 0, 3, 0));
+    y = _mm256_shuffle_ps(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 1, 1)), _mm256_shuffle_ps(b, c, _MM_SHUFFLE(2, 2, 3, 3)),
+                          _MM_SHUFFLE(2, 0, 2, 0));
+    z = _mm256_shuffle_ps(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(1, 1, 2, 2)), _mm256_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 3, 0)),
+                          _MM_SHUFFLE(1, 0, 2, 0));
+}
+template <bool Stream>
+inline void store_translations(const xyz_lanes_ps8& v, float* o) noexcept {
+    const __m256 one = _mm256_set1_ps(1.0f), a = v.a, b = v.b, c = v.c;
+    store_halves<Stream>(o + 12, o + 76, _mm256_shuffle_ps(a, _mm256_shuffle_ps(a, one, _MM_SHUFFLE(0, 0, 2, 2)), _MM_SHUFFLE(2, 0, 1, 0)));
+    store_halves<Stream>(o + 28, o + 92,
+                         _mm256_shuffle_ps(_mm256_shuffle_ps(a, b, _MM_SHUFFLE(0, 0, 3, 3)),
+                                           _mm256_shuffle_ps(b, one, _MM_SHUFFLE(0, 0, 1, 1)), _MM_SHUFFLE(2, 0, 2, 0)));
+    store_halves<Stream>(o + 44, o + 108, _mm256_shuffle_ps(b, _mm256_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 0, 0)), _MM_SHUFFLE(2, 0, 3, 2)));
+    store_halves<Stream>(o + 60, o + 124, _mm256_shuffle_ps(c, _mm256_shuffle_ps(c, one, _MM_SHUFFLE(0, 0, 3, 3)), _MM_SHUFFLE(2, 0, 2, 1)));
+}
+#else
+#define HAMILTON_DETAIL_PALETTE_LANES 0
+#endif
+
+#if HAMILTON_DETAIL_PALETTE_LANES
+// The palette in vectors, in one pass: 4 (float) or 2 (double) quaternions in 16-byte vectors, 8 or
+// 4 in 32-byte ones, split into x, y, z, w lanes, to_mat3's fast path on them
+// (scaled_rotation_matrix's operations in its order, so the same bits), and the entries transposed
+// straight into the output. The three-pass form below spent more on its passes' loads and stores
+// than on the arithmetic (Zen 5, 1 Ki mat4: float 2.60 against 2.04 ns with g++ -O2, 1.39 against
+// 1.25 with g++ -O3 -march=native; double 2.84 against 1.76 with g++ native), and double element by
+// element left the vector units half idle (mat4: 3.98 ns with g++ -O2 against GLM's 3.18).
 // Returns the cold-path flags as palette_kernel does.
 template <palette_scale S, palette_layout L, bool Stream, class T>
-HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse(const quat<T>* q, const vec3<T>* t, const T* uniform,
-                                                          const vec3<T>* axes, T* out, std::size_t m) noexcept {
+HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_lanes(const quat<T>* q, const vec3<T>* t, const T* uniform,
+                                                            const vec3<T>* axes, T* out, std::size_t m) noexcept {
     static_assert(sizeof(quat<T>) == 4 * sizeof(T) && sizeof(vec3<T>) == 3 * sizeof(T), "packed x, y, z(, w)");
-    constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
     const T* qf = &q->x;
     const T* tf = &t->x;
-    const auto one = splat_block(T(1)), two = splat_block(T(2)), zero = splat_block(T(0));
-    const auto hi = splat_block(near_unit<T>), lo = splat_block(-near_unit<T>);
+    const auto one = lane_set1(qf, T(1)), two = lane_set1(qf, T(2)), zero = lane_set1(qf, T(0));
+    const auto hi = lane_set1(qf, near_unit<T>), lo = lane_set1(qf, -near_unit<T>);
     auto ok = lane_true(qf);
+    constexpr std::size_t w = sizeof(ok) / sizeof(T);  // elements per vector
     for (std::size_t i = 0; i < m; i += w) {
         decltype(ok) x, y, z, qw;
         load_quat_lanes(qf + 4 * i, x, y, z, qw);
@@ -924,8 +1075,6 @@ HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_sse(const quat<T>* q, cons
     }
     return static_cast<unsigned>(!lane_all(ok));
 }
-#else
-#define HAMILTON_DETAIL_PALETTE_SSE 0
 #endif
 
 // Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
@@ -939,12 +1088,12 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
     const T* HAMILTON_DETAIL_ANIM_RESTRICT uniform, const vec3<T>* HAMILTON_DETAIL_ANIM_RESTRICT axes,
     Out* HAMILTON_DETAIL_ANIM_RESTRICT out, std::size_t m) noexcept {
     const std::size_t bulk = m & ~std::size_t(15);
-#if HAMILTON_DETAIL_PALETTE_SSE
+#if HAMILTON_DETAIL_PALETTE_LANES
     if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
         T* d;
         if constexpr (L == palette_layout::mat4_columns) d = out->data;
         else d = out;
-        return palette_sse<S, L, Stream>(q, t, uniform, axes, d, bulk);
+        return palette_lanes<S, L, Stream>(q, t, uniform, axes, d, bulk);
     }
 #endif
 #if !defined(__AVX__)
