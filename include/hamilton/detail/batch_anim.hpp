@@ -730,9 +730,9 @@ HAMILTON_DETAIL_INLINE void write_palette_plain(const palette_block<T>& b, Out* 
 }
 
 #if defined(__SSE2__) || defined(_M_X64)
-// The write-out as 4x4 (float) or 2x2 (double) transposes of the block, so every store is a whole
-// 16-byte row or column; Stream: non-temporal stores (out 16-byte aligned), for outputs far larger
-// than the caches, where an ordinary store first reads the line it overwrites.
+// palette_lanes' write-out as 4x4 (float) or 2x2 (double) transposes of the entries, so every store
+// is a whole 16-byte row or column; Stream: non-temporal stores (out 16-byte aligned), for outputs
+// far larger than the caches, where an ordinary store first reads the line it overwrites.
 template <bool Stream>
 inline void store_block(float* p, __m128 v) noexcept {
     if constexpr (Stream) _mm_stream_ps(p, v);
@@ -761,31 +761,6 @@ inline void transpose_store(__m128d a, __m128d b, __m128d c, __m128d e, double* 
     store_block<Stream>(d + 2, _mm_unpacklo_pd(c, e));
     store_block<Stream>(d + stride, _mm_unpackhi_pd(a, b));
     store_block<Stream>(d + stride + 2, _mm_unpackhi_pd(c, e));
-}
-inline __m128 load_block(const float* p) noexcept { return _mm_load_ps(p); }
-inline __m128d load_block(const double* p) noexcept { return _mm_load_pd(p); }
-inline __m128 splat_block(float v) noexcept { return _mm_set1_ps(v); }
-inline __m128d splat_block(double v) noexcept { return _mm_set1_pd(v); }
-
-template <palette_layout L, bool Stream, class T>
-HAMILTON_DETAIL_INLINE void write_palette_sse(const palette_block<T>& b, T* out, std::size_t m) noexcept {
-    constexpr std::size_t w = 16 / sizeof(T);  // elements per vector
-    const auto zero = splat_block(T(0)), one = splat_block(T(1));
-    for (std::size_t i = 0; i < m; i += w) {
-        const auto ld = [&](std::size_t k) { return load_block(b.e[k] + i); };
-        if constexpr (L == palette_layout::mat4_columns) {
-            T* d = out + 16 * i;
-            transpose_store<Stream>(ld(0), ld(1), ld(2), zero, d, 16);
-            transpose_store<Stream>(ld(3), ld(4), ld(5), zero, d + 4, 16);
-            transpose_store<Stream>(ld(6), ld(7), ld(8), zero, d + 8, 16);
-            transpose_store<Stream>(ld(9), ld(10), ld(11), one, d + 12, 16);
-        } else {
-            T* d = out + 12 * i;
-            transpose_store<Stream>(ld(0), ld(3), ld(6), ld(9), d, 12);
-            transpose_store<Stream>(ld(1), ld(4), ld(7), ld(10), d + 4, 12);
-            transpose_store<Stream>(ld(2), ld(5), ld(8), ld(11), d + 8, 12);
-        }
-    }
 }
 #endif
 
@@ -1078,7 +1053,8 @@ HAMILTON_DETAIL_ANIM_NOINLINE inline unsigned palette_lanes(const quat<T>* q, co
 }
 #endif
 
-// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Three
+// Out is mat4<T> (mat4_columns) or T (rows3x4, 12 per entry). Returns the cold-path flags. Float
+// and double on x86 take palette_lanes; the rest (long double, targets without SSE2) three
 // passes over the chunk: the inputs split into component arrays, to_mat3's fast path on those (a
 // unit-stride loop every compiler vectorizes), and the write-out. One loop doing all three makes
 // the compilers gather and scatter 16 strided streams (clang -O3 -march=native: 64 vscatterqps a
@@ -1136,18 +1112,7 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
         b.e[3][i] = r.data[3], b.e[4][i] = r.data[4], b.e[5][i] = r.data[5];
         b.e[6][i] = r.data[6], b.e[7][i] = r.data[7], b.e[8][i] = r.data[8];
     }
-#if defined(__SSE2__) || defined(_M_X64)
-    if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-        T* d;
-        if constexpr (L == palette_layout::mat4_columns) d = out->data;
-        else d = out;
-        write_palette_sse<L, Stream>(b, d, bulk);
-    } else {
-        write_palette_plain<L>(b, out, bulk);
-    }
-#else
     write_palette_plain<L>(b, out, bulk);
-#endif
     return any_flag(f, bulk);
 }
 
