@@ -1073,10 +1073,10 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned palette_ke
         return palette_lanes<S, L, Stream>(q, t, uniform, axes, d, bulk);
     }
 #endif
-#if !defined(__AVX__)
-    // double in 16-byte vectors without SSE2 intrinsics: the three passes cost more than the
-    // arithmetic they let the compiler vectorize (measured, g++ -O2: 5.1 ns against 4.1 ns a
-    // matrix); one pass, element by element.
+#if !HAMILTON_DETAIL_PALETTE_LANES
+    // double without palette_lanes (no SSE2 intrinsics): the three passes cost more than the
+    // arithmetic they let the compiler vectorize in 16-byte vectors (measured, g++ -O2: 5.1 ns
+    // against 4.1 ns a matrix); one pass, element by element.
     if constexpr (std::is_same_v<T, double>) {
         unsigned bad = 0;
         for (std::size_t i = 0; i < bulk; ++i) {
