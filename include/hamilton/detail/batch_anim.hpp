@@ -234,6 +234,29 @@ inline constexpr std::size_t soa_vector_bytes = 32;
 inline constexpr std::size_t soa_vector_bytes = 16;
 #endif
 
+// v in every lane of a vector of the widest width.
+template <class T>
+HAMILTON_DETAIL_INLINE typename lanes<T, soa_vector_bytes>::v4 lane_splat(T v) noexcept {
+    typename lanes<T, soa_vector_bytes>::v4 r{};
+    for (std::size_t k = 0; k < lanes<T, soa_vector_bytes>::count; ++k) r[k] = v;
+    return r;
+}
+// All ones in the lanes where squares_in_range(nn) (NaN: no), for the lane kernels' checks.
+template <class T, class V>
+HAMILTON_DETAIL_INLINE typename lanes<T, soa_vector_bytes>::u4 lanes_in_range(const V& nn) noexcept {
+    using u4 = typename lanes<T, soa_vector_bytes>::u4;
+    const V lo4 = lane_splat(T(4) / (square_range<T>::limit * square_range<T>::limit));
+    const V hi4 = lane_splat(square_range<T>::limit * square_range<T>::limit);
+    return __builtin_bit_cast(u4, nn >= lo4) & __builtin_bit_cast(u4, nn <= hi4);
+}
+template <class T, class U4>
+HAMILTON_DETAIL_INLINE bool all_lanes(const U4& m) noexcept {
+    using U = same_width_int<T>;
+    U all = ~U(0);
+    for (std::size_t k = 0; k < lanes<T, soa_vector_bytes>::count; ++k) all &= m[k];
+    return all == ~U(0);
+}
+
 // A and Out: quaternion pointers (AoS) or quat_arrays views (SoA), already offset to the chunk.
 // Nothing is stored when an element needs the cold path (the driver then recomputes the chunk from
 // its inputs, which in place are the outputs).
@@ -249,18 +272,11 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
     using u4 = typename L::u4;
     using U = typename L::U;
     constexpr std::size_t step = L::count;
-    const auto splat = [](T v) {
-        v4 r{};
-        for (std::size_t k = 0; k < step; ++k) r[k] = v;
-        return r;
-    };
     // Two passes, every load before the first store: stores to out that a later load of a or b
     // would have to wait for (4 KiB apart, as large allocations often are) cost g++'s AVX code 3x.
     alignas(64) T ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk], n[anim_chunk];
     const U sign = sign_bit_mask<T>;
-    const v4 zero = splat(T(0)), one = splat(T(1));
-    const v4 lo4 = splat(T(4) / (square_range<T>::limit * square_range<T>::limit));
-    const v4 hi4 = splat(square_range<T>::limit * square_range<T>::limit);
+    const v4 zero = lane_splat(T(0)), one = lane_splat(T(1));
     u4 in_range = __builtin_bit_cast(u4, zero) == __builtin_bit_cast(u4, zero);  // all ones
     for (std::size_t i = 0; i < bulk; i += step) {
         v4 x, y, z, w, bx, by, bz, bw;
@@ -278,7 +294,7 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
             std::memcpy(&s, t + i, sizeof s);
             if constexpr (!soa) s = in_group_order(s);
         } else {
-            s = splat(t[0]);
+            s = lane_splat(t[0]);
         }
         const v4 c = (x * bx + z * bz) + (y * by + w * bw) + zero;  // nlerp_shortest's c + 0
         const v4 sb = __builtin_bit_cast(v4, __builtin_bit_cast(u4, s) ^ (__builtin_bit_cast(u4, c) & sign));
@@ -287,16 +303,14 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
         const v4 xb = sb * bx, yb = sb * by, zb = sb * bz, wb = sb * bw;  // as nlerp()'s operators
         const v4 e0 = xa + xb, e1 = ya + yb, e2 = za + zb, e3 = wa + wb;
         const v4 nn = (e0 * e0 + e2 * e2) + (e1 * e1 + e3 * e3);  // |e|², summed as nlerp_shortest
-        in_range &= __builtin_bit_cast(u4, nn >= lo4) & __builtin_bit_cast(u4, nn <= hi4);
+        in_range &= lanes_in_range<T>(nn);
         std::memcpy(ex + i, &e0, sizeof e0);
         std::memcpy(ey + i, &e1, sizeof e1);
         std::memcpy(ez + i, &e2, sizeof e2);
         std::memcpy(ew + i, &e3, sizeof e3);
         std::memcpy(n + i, &nn, sizeof nn);
     }
-    U all = ~U(0);
-    for (std::size_t k = 0; k < step; ++k) all &= in_range[k];
-    if (all != ~U(0)) return 1;
+    if (!all_lanes<T>(in_range)) return 1;
     sqrt_chunk(n, bulk);
     for (std::size_t i = 0; i < bulk; i += step) {
         v4 e0, e1, e2, e3, len;
@@ -312,6 +326,41 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
         } else {
             store_groups(out + i, q0, q1, q2, q3);
         }
+    }
+    return 0;
+}
+
+// normalize's array-of-structs kernel in nlerp_block's lanes: the quaternions by load_groups,
+// length_squared's sum (x x + y y + z z + w w, left to right) and its range check, the square
+// roots (sqrt_chunk), then the quaternions loaded and transposed again (from L1) and divided:
+// normalize()'s expressions, so its bits. Reloading measured as fast as keeping the transposed
+// components on the stack, and a little faster at 1 Ki in all four bench builds. The compilers'
+// own loops had de-interleaved the components with cross-lane permutes (g++ -O3 -march=native,
+// double: 79 vpermt2pd a pass). The structure-of-arrays form keeps its plain loops
+// (normalize_soa_kernel): through these lanes it was slower (g++ native float 0.45 -> 0.50 ns).
+template <class T>
+HAMILTON_DETAIL_INLINE unsigned normalize_block(const quat<T>* a, quat<T>* out, std::size_t bulk) noexcept {
+    using L = lanes<T, soa_vector_bytes>;
+    using v4 = typename L::v4;
+    using u4 = typename L::u4;
+    constexpr std::size_t step = L::count;
+    alignas(64) T n[anim_chunk];
+    const v4 zero = lane_splat(T(0));
+    u4 in_range = __builtin_bit_cast(u4, zero) == __builtin_bit_cast(u4, zero);  // all ones
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 x, y, z, w;
+        load_groups(a + i, x, y, z, w);
+        const v4 nn = x * x + y * y + z * z + w * w;  // length_squared: dot(q, q)'s order
+        in_range &= lanes_in_range<T>(nn);
+        std::memcpy(n + i, &nn, sizeof nn);
+    }
+    if (!all_lanes<T>(in_range)) return 1;
+    sqrt_chunk(n, bulk);
+    for (std::size_t i = 0; i < bulk; i += step) {
+        v4 x, y, z, w, len;
+        load_groups(a + i, x, y, z, w);
+        std::memcpy(&len, n + i, sizeof len);
+        store_groups(out + i, x / len, y / len, z / len, w / len);
     }
     return 0;
 }
@@ -421,6 +470,8 @@ HAMILTON_DETAIL_ANIM_VECTORIZE HAMILTON_DETAIL_ANIM_NOINLINE unsigned quat_kerne
 #else
         for (std::size_t i = 0; i < bulk; ++i) store(out, i, load(a, i) * load(b, i));
 #endif
+    } else if constexpr (Op == quat_op::normalize && nlerp_lanes<T>) {
+        bad = normalize_block(a, out, bulk);
     } else if constexpr (Op == quat_op::normalize) {
         T n[anim_chunk];
         T f[anim_chunk];
