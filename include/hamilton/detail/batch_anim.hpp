@@ -277,7 +277,7 @@ HAMILTON_DETAIL_INLINE unsigned nlerp_block(const A& a, const A& b, const T* t, 
     alignas(64) T ex[anim_chunk], ey[anim_chunk], ez[anim_chunk], ew[anim_chunk], n[anim_chunk];
     const U sign = sign_bit_mask<T>;
     const v4 zero = lane_splat(T(0)), one = lane_splat(T(1));
-    u4 in_range = __builtin_bit_cast(u4, zero) == __builtin_bit_cast(u4, zero);  // all ones
+    u4 in_range = ~u4{};  // all ones
     for (std::size_t i = 0; i < bulk; i += step) {
         v4 x, y, z, w, bx, by, bz, bw;
         if constexpr (soa) {
@@ -345,8 +345,7 @@ HAMILTON_DETAIL_INLINE unsigned normalize_block(const quat<T>* a, quat<T>* out, 
     using u4 = typename L::u4;
     constexpr std::size_t step = L::count;
     alignas(64) T n[anim_chunk];
-    const v4 zero = lane_splat(T(0));
-    u4 in_range = __builtin_bit_cast(u4, zero) == __builtin_bit_cast(u4, zero);  // all ones
+    u4 in_range = ~u4{};  // all ones
     for (std::size_t i = 0; i < bulk; i += step) {
         v4 x, y, z, w;
         load_groups(a + i, x, y, z, w);
