@@ -61,10 +61,11 @@ foreach(_b IN LISTS _bench_builds)
   add_test(NAME bench_${_id}_quick COMMAND ${_exe} --quick)
   set_tests_properties(bench_${_id}_quick PROPERTIES LABELS bench)
   if(_b STREQUAL "O2" AND NOT CMAKE_CROSSCOMPILING)
-    # report.sh on a quick run's files: a table with every operation row and the goal count.
+    # report.sh on a quick run's files: a table with every operation row and the goal count; and on
+    # the full run in results/ (a quick run has no 4 Mi cells), the table of the 4 Mi misses.
     set(_qdir ${CMAKE_CURRENT_BINARY_DIR}/quick-report)
     add_test(NAME bench_report
-             COMMAND bash -c "mkdir -p '${_qdir}' && '$<TARGET_FILE:${_exe}>' --quick --csv '${_qdir}/bench-${_cc}-O2.csv' --summary '${_qdir}/summary-${_cc}-O2.txt' > /dev/null && bash '${CMAKE_CURRENT_SOURCE_DIR}/report.sh' '${_qdir}' > '${_qdir}/report.md' && grep -q '^| from_mat3 | [0-9*]' '${_qdir}/report.md' && grep -q '^| palette 3x4 xyz scale | [0-9*]' '${_qdir}/report.md' && grep -q '^Goals met: [0-9]*, missed: [0-9]*[.]$' '${_qdir}/report.md'")
+             COMMAND bash -c "mkdir -p '${_qdir}' && '$<TARGET_FILE:${_exe}>' --quick --csv '${_qdir}/bench-${_cc}-O2.csv' --summary '${_qdir}/summary-${_cc}-O2.txt' > /dev/null && bash '${CMAKE_CURRENT_SOURCE_DIR}/report.sh' '${_qdir}' > '${_qdir}/report.md' && grep -q '^| from_mat3 | [0-9*]' '${_qdir}/report.md' && grep -q '^| palette 3x4 xyz scale | [0-9*]' '${_qdir}/report.md' && grep -q '^Goals met: [0-9]*, missed: [0-9]*[.]$' '${_qdir}/report.md' && bash '${CMAKE_CURRENT_SOURCE_DIR}/report.sh' '${CMAKE_CURRENT_SOURCE_DIR}/results' | grep -q '^| batch normalize | [0-9][.][0-9]* / [0-9][.][0-9]* cp |'")
     set_tests_properties(bench_report PROPERTIES LABELS bench)
   endif()
   set(_csv ${CMAKE_CURRENT_BINARY_DIR}/bench-${_cc}-${_b}.csv)

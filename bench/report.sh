@@ -33,9 +33,9 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
   }
   $7 == "ops" {
     key = $2 SUBSEP $3 SUBSEP $1
-    if ($4 < 65536) { r1[key] = $6 + 0; g1[key] = $9 }
+    if ($4 < 65536) { r1[key] = $6 + 0; g1[key] = $9; ns1[key] = $5 + 0 }
     else if ($4 == 65536) { r64[key] = $6 + 0; g64[key] = $9 }
-    else if ($4 > 65536) { cp[key] = $10 + 0; gcp[key] = $9 }
+    else if ($4 > 65536) { cp[key] = $10 + 0; gcp[key] = $9; ns4[key] = $5 + 0 }
     if (!(($2 SUBSEP $3) in seen)) { seen[$2 SUBSEP $3] = 1; ops[$2, ++nops[$2]] = $3 }
   }
   function head(type, b, nb,    i) {
@@ -94,4 +94,40 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
       }
     }
     printf "\nGoals met: %d, missed: %d.\n", met, missed
+    # Each missed 4 Mi cell: the 1 Ki time of the kernel (its data in L1) over the 4 Mi memcpy time,
+    # next to its 4 Mi cp. At 1.2 or more the arithmetic alone misses the goal at any size (the
+    # 4 Mi goal then waits on a faster kernel); below it, memory traffic loses the goal.
+    n4 = 0
+    for (t = 1; t <= 2; t++) {
+      type = t == 1 ? "float" : "double"
+      for (o = 1; o <= nops[type]; o++) {
+        op = ops[type, o]
+        for (i = 1; i <= nb; i++) {
+          k = type SUBSEP op SUBSEP b[i]
+          if ((k in cp) && cp[k] > 0 && gcp[k] == "missed" && (k in ns1)) miss4[type, op] = ++n4
+        }
+      }
+    }
+    if (!n4) exit
+    printf "\nThe 4 Mi misses, compute-bound or memory-bound. Each cell: the kernel'"'"'s time at 1 Ki (in cache)\n"
+    printf "over the 4 Mi memcpy'"'"'s time, then its 4 Mi cp. A first figure of 1.2 or more is a kernel whose\n"
+    printf "arithmetic alone misses the goal (compute-bound); below 1.2, memory traffic loses it. \"-\": met.\n"
+    for (t = 1; t <= 2; t++) {
+      type = t == 1 ? "float" : "double"
+      first = 1
+      for (o = 1; o <= nops[type]; o++) {
+        op = ops[type, o]
+        if (!((type, op) in miss4)) continue
+        if (first) { head(type, b, nb); first = 0 }
+        printf "| %s |", op
+        for (i = 1; i <= nb; i++) {
+          k = type SUBSEP op SUBSEP b[i]
+          c = "-"
+          if ((k in cp) && cp[k] > 0 && gcp[k] == "missed" && (k in ns1))
+            c = sprintf("%.2f / %.2f cp", ns1[k] * cp[k] / ns4[k], cp[k])
+          printf " %s |", c
+        }
+        printf "\n"
+      }
+    }
   }'
