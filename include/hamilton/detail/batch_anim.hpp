@@ -73,8 +73,8 @@ inline constexpr std::size_t anim_chunk = 64;
 // !squares_in_range(n) without a branch (both compares evaluated), so the loop stays vectorizable.
 template <class T>
 constexpr unsigned out_of_range(T n) noexcept {
-    return static_cast<unsigned>(!(n >= T(4) / (square_range<T>::limit * square_range<T>::limit))) |
-           static_cast<unsigned>(!(n <= square_range<T>::limit * square_range<T>::limit));
+    return static_cast<unsigned>(!(n >= square_range<T>::min_square)) |
+           static_cast<unsigned>(!(n <= square_range<T>::max_square));
 }
 
 // The two tests above and is_near_unit's as T, 1 where the element needs the cold path, stored per
@@ -245,8 +245,7 @@ HAMILTON_DETAIL_INLINE typename lanes<T, soa_vector_bytes>::v4 lane_splat(T v) n
 template <class T, class V>
 HAMILTON_DETAIL_INLINE typename lanes<T, soa_vector_bytes>::u4 lanes_in_range(const V& nn) noexcept {
     using u4 = typename lanes<T, soa_vector_bytes>::u4;
-    const V lo4 = lane_splat(T(4) / (square_range<T>::limit * square_range<T>::limit));
-    const V hi4 = lane_splat(square_range<T>::limit * square_range<T>::limit);
+    const V lo4 = lane_splat(square_range<T>::min_square), hi4 = lane_splat(square_range<T>::max_square);
     return __builtin_bit_cast(u4, nn >= lo4) & __builtin_bit_cast(u4, nn <= hi4);
 }
 template <class T, class U4>

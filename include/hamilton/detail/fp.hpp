@@ -224,6 +224,10 @@ struct square_range {
     static constexpr T limit = pow2<T>(e * 2 / 5);
     static constexpr T down = pow2<T>(-(e * 7 / 10));
     static constexpr T up = pow2<T>(e * 7 / 10);
+    // The sums of squares squares_in_range accepts: [4 / limit², limit²] (the scalar check and the
+    // batch kernels' lane checks must agree, so they read these).
+    static constexpr T min_square = T(4) / (limit * limit);
+    static constexpr T max_square = limit * limit;
 };
 
 // The factor (a power of two) that brings a largest magnitude m into square_range; 1 if inside.
@@ -270,8 +274,7 @@ constexpr V scaled(const V& v, T s) noexcept {
 // compares select the fast path and everything else takes the guarded one.
 template <class T>
 constexpr bool squares_in_range(T n) noexcept {
-    return n >= T(4) / (square_range<T>::limit * square_range<T>::limit) &&
-           n <= square_range<T>::limit * square_range<T>::limit;
+    return n >= square_range<T>::min_square && n <= square_range<T>::max_square;
 }
 
 }  // namespace hamilton::detail
