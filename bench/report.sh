@@ -104,7 +104,11 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
         op = ops[type, o]
         for (i = 1; i <= nb; i++) {
           k = type SUBSEP op SUBSEP b[i]
-          if ((k in cp) && cp[k] > 0 && gcp[k] == "missed" && (k in ns1)) miss4[type, op] = ++n4
+          if ((k in cp) && cp[k] > 0 && gcp[k] == "missed" && (k in ns1)) {
+            miss4[k] = sprintf("%.2f / %.2f cp", ns1[k] * cp[k] / ns4[k], cp[k])
+            row4[type, op] = 1
+            n4++
+          }
         }
       }
     }
@@ -117,15 +121,12 @@ cat "${csvs[@]}" | grep -v '^build,' | awk -F, -v order="${present[*]}" '
       first = 1
       for (o = 1; o <= nops[type]; o++) {
         op = ops[type, o]
-        if (!((type, op) in miss4)) continue
+        if (!((type, op) in row4)) continue
         if (first) { head(type, b, nb); first = 0 }
         printf "| %s |", op
         for (i = 1; i <= nb; i++) {
           k = type SUBSEP op SUBSEP b[i]
-          c = "-"
-          if ((k in cp) && cp[k] > 0 && gcp[k] == "missed" && (k in ns1))
-            c = sprintf("%.2f / %.2f cp", ns1[k] * cp[k] / ns4[k], cp[k])
-          printf " %s |", c
+          printf " %s |", (k in miss4) ? miss4[k] : "-"
         }
         printf "\n"
       }
